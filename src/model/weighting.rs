@@ -1,0 +1,280 @@
+//! ISO 2631-1:1997 Annex A frequency weightings (SPEC §3): the analytic complex response
+//! `H = H_h * H_l * H_t * H_s` and a well-scaled continuous-time state-space realisation of it.
+//!
+//! `Wk` (vertical, z) and `Wd` (horizontal, x). The formulas are exactly those of SPEC §3; in
+//! particular the upward step `H_s` carries no extra gain factor, so its DC gain is
+//! `(f5/f6)^2`. `Wd` has no `H_s` stage.
+
+use nalgebra::{Complex, DMatrix, DVector, RowDVector};
+use std::f64::consts::{FRAC_1_SQRT_2, PI};
+
+/// Which ISO 2631-1 frequency weighting.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Weighting {
+    /// Vertical (z-axis) weighting.
+    Wk,
+    /// Horizontal (x- and y-axis) weighting.
+    Wd,
+}
+
+/// Parameters of the optional upward-step stage `H_s` (frequencies in Hz).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UpwardStep {
+    /// Numerator corner frequency f5 [Hz].
+    pub f5: f64,
+    /// Numerator quality factor Q5.
+    pub q5: f64,
+    /// Denominator corner frequency f6 [Hz].
+    pub f6: f64,
+    /// Denominator quality factor Q6.
+    pub q6: f64,
+}
+
+/// The band-limiting and weighting parameters of the SPEC §3 table (frequencies in Hz).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WeightingParams {
+    /// High-pass corner f1 [Hz].
+    pub f1: f64,
+    /// High-pass quality factor Q1 (1/sqrt 2).
+    pub q1: f64,
+    /// Low-pass corner f2 [Hz].
+    pub f2: f64,
+    /// Low-pass quality factor Q2 (1/sqrt 2).
+    pub q2: f64,
+    /// Acceleration-velocity transition zero f3 [Hz].
+    pub f3: f64,
+    /// Acceleration-velocity transition pole pair f4 [Hz].
+    pub f4: f64,
+    /// Quality factor Q4 of the transition pole pair.
+    pub q4: f64,
+    /// Upward step `H_s`; `None` for `Wd`.
+    pub step: Option<UpwardStep>,
+    /// Gain K.
+    pub k: f64,
+}
+
+impl Weighting {
+    /// The SPEC §3 parameters of this weighting.
+    pub fn params(self) -> WeightingParams {
+        match self {
+            Weighting::Wk => WeightingParams {
+                f1: 0.4,
+                q1: FRAC_1_SQRT_2,
+                f2: 100.0,
+                q2: FRAC_1_SQRT_2,
+                f3: 12.5,
+                f4: 12.5,
+                q4: 0.63,
+                step: Some(UpwardStep {
+                    f5: 2.37,
+                    q5: 0.91,
+                    f6: 3.35,
+                    q6: 0.91,
+                }),
+                k: 1.0,
+            },
+            Weighting::Wd => WeightingParams {
+                f1: 0.4,
+                q1: FRAC_1_SQRT_2,
+                f2: 100.0,
+                q2: FRAC_1_SQRT_2,
+                f3: 2.0,
+                f4: 2.0,
+                q4: 0.63,
+                step: None,
+                k: 1.0,
+            },
+        }
+    }
+}
+
+/// Angular frequency [rad/s] of a frequency in Hz.
+fn omega(f_hz: f64) -> f64 {
+    2.0 * PI * f_hz
+}
+
+/// Analytic complex frequency response `H(j*2*pi*f)` = `H_h*H_l*H_t*H_s`, exactly as SPEC §3
+/// writes it.
+pub fn response(w: Weighting, f_hz: f64) -> Complex<f64> {
+    let p = w.params();
+    let s = Complex::new(0.0, omega(f_hz));
+    let (w1, w2, w3, w4) = (omega(p.f1), omega(p.f2), omega(p.f3), omega(p.f4));
+    let hh = s * s / (s * s + s * (w1 / p.q1) + w1 * w1);
+    let hl = Complex::from(w2 * w2) / (s * s + s * (w2 / p.q2) + w2 * w2);
+    let ht = (s / w3 + 1.0) * p.k / (s / (p.q4 * w4) + s * s / (w4 * w4) + 1.0);
+    let hs = match p.step {
+        Some(st) => {
+            let (w5, w6) = (omega(st.f5), omega(st.f6));
+            (s * s + s * (w5 / st.q5) + w5 * w5) / (s * s + s * (w6 / st.q6) + w6 * w6)
+        }
+        None => Complex::from(1.0),
+    };
+    hh * hl * ht * hs
+}
+
+/// `|H(j*2*pi*f)|` of [`response`].
+pub fn magnitude(w: Weighting, f_hz: f64) -> f64 {
+    response(w, f_hz).norm()
+}
+
+/// Continuous-time state-space realisation `x' = A x + B u`, `y = C x` (strictly proper, D = 0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StateSpace {
+    /// System matrix A (n x n).
+    pub a: DMatrix<f64>,
+    /// Input vector B (n).
+    pub b: DVector<f64>,
+    /// Output row C (1 x n).
+    pub c: RowDVector<f64>,
+}
+
+impl StateSpace {
+    /// Number of states n.
+    pub fn order(&self) -> usize {
+        self.a.nrows()
+    }
+
+    /// `C (j*2*pi*f*I - A)^-1 B`, evaluated by a complex LU solve (for checks, not speed).
+    pub fn frequency_response(&self, f_hz: f64) -> Complex<f64> {
+        let n = self.order();
+        let jw = Complex::new(0.0, omega(f_hz));
+        let m = DMatrix::<Complex<f64>>::from_fn(n, n, |i, j| {
+            let d = if i == j { jw } else { Complex::from(0.0) };
+            d - self.a[(i, j)]
+        });
+        let rhs = self.b.map(Complex::from);
+        let x = m
+            .lu()
+            .solve(&rhs)
+            .expect("j*w*I - A is singular: pole on the imaginary axis");
+        self.c.map(Complex::from).dot(&x)
+    }
+}
+
+/// One second-order section `(b2 s^2 + b1 s + b0)/(s^2 + (wn/q) s + wn^2)` with its own
+/// feed-through, realised as 2 states.
+struct Section {
+    a: [[f64; 2]; 2],
+    b: [f64; 2],
+    c: [f64; 2],
+    d: f64,
+}
+
+impl Section {
+    /// Scaled form: `x1' = wn x2`, `x2' = -wn x1 - (wn/q) x2 + wn u`, so that every entry of A
+    /// and B is O(wn) and C, D are O(1) (x1 = wn^2 u/den, x2 = wn s u/den).
+    fn new(wn: f64, q: f64, b2: f64, b1: f64, b0: f64) -> Self {
+        // Split off the feed-through, leaving a strictly proper remainder r1 s + r0.
+        let r1 = b1 - b2 * wn / q;
+        let r0 = b0 - b2 * wn * wn;
+        Section {
+            a: [[0.0, wn], [-wn, -wn / q]],
+            b: [0.0, wn],
+            c: [r0 / (wn * wn), r1 / wn],
+            d: b2,
+        }
+    }
+}
+
+/// Series connection of second-order sections, first section driven by u.
+/// `A = [[A1, 0], [B2 C1, A2]]`, `B = [B1; B2 D1]`, `C = [D2 C1, C2]`, `D = D2 D1`, applied
+/// repeatedly.
+fn cascade(sections: &[Section]) -> (StateSpace, f64) {
+    let n = 2 * sections.len();
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DVector::zeros(n);
+    let mut c = RowDVector::zeros(n);
+    let mut d = 1.0;
+    for (k, sec) in sections.iter().enumerate() {
+        let o = 2 * k;
+        // The new section's input is the previous output y = C x + D u.
+        for i in 0..2 {
+            for j in 0..o {
+                a[(o + i, j)] = sec.b[i] * c[j];
+            }
+            for j in 0..2 {
+                a[(o + i, o + j)] = sec.a[i][j];
+            }
+            b[o + i] = sec.b[i] * d;
+        }
+        for j in 0..o {
+            c[j] *= sec.d;
+        }
+        c[o] = sec.c[0];
+        c[o + 1] = sec.c[1];
+        d *= sec.d;
+    }
+    (StateSpace { a, b, c }, d)
+}
+
+/// Continuous-time state-space realisation of [`response`] as a cascade of second-order
+/// sections (high-pass, low-pass, transition, upward step): `Wk` order 8, `Wd` order 6.
+/// D = 0 because the low-pass section is strictly proper.
+pub fn state_space(w: Weighting) -> StateSpace {
+    let p = w.params();
+    let (w1, w2, w3, w4) = (omega(p.f1), omega(p.f2), omega(p.f3), omega(p.f4));
+    let mut sections = vec![
+        Section::new(w1, p.q1, 1.0, 0.0, 0.0),
+        Section::new(w2, p.q2, 0.0, 0.0, w2 * w2),
+        // K (1 + s/w3)/(1 + s/(Q4 w4) + s^2/w4^2) = K w4^2 (s/w3 + 1)/(s^2 + w4 s/Q4 + w4^2)
+        Section::new(w4, p.q4, 0.0, p.k * w4 * w4 / w3, p.k * w4 * w4),
+    ];
+    if let Some(st) = p.step {
+        let (w5, w6) = (omega(st.f5), omega(st.f6));
+        sections.push(Section::new(w6, st.q6, 1.0, w5 / st.q5, w5 * w5));
+    }
+    let (ss, d) = cascade(&sections);
+    debug_assert_eq!(d, 0.0);
+    ss
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FREQS: [f64; 14] = [
+        0.1, 0.5, 1.0, 2.0, 2.37, 3.35, 4.0, 6.3, 8.0, 12.5, 16.0, 31.5, 80.0, 250.0,
+    ];
+
+    #[test]
+    fn state_space_matches_analytic_response() {
+        for (w, n) in [(Weighting::Wk, 8), (Weighting::Wd, 6)] {
+            let ss = state_space(w);
+            assert_eq!(ss.order(), n);
+            assert_eq!(ss.b.len(), n);
+            assert_eq!(ss.c.len(), n);
+            for f in FREQS {
+                let h = response(w, f);
+                let hs = ss.frequency_response(f);
+                let rel = (hs - h).norm() / h.norm();
+                assert!(rel < 1e-10, "{w:?} f={f}: ss {hs} vs analytic {h}, rel {rel:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn state_space_is_stable_and_well_scaled() {
+        for w in [Weighting::Wk, Weighting::Wd] {
+            let ss = state_space(w);
+            let eig = ss.a.complex_eigenvalues();
+            assert!(eig.iter().all(|l| l.re < 0.0), "{w:?} unstable: {eig}");
+            // Largest entries are O(w2) = 2 pi 100; C, B carry no huge gains.
+            assert!(ss.a.amax() <= 2.0 * PI * 100.0 * 1.5);
+            assert!(ss.b.amax() <= 2.0 * PI * 100.0 * 1.0001);
+            assert!(ss.c.amax() <= 10.0);
+        }
+    }
+
+    #[test]
+    fn limits() {
+        // DC blocked, high frequency rolled off, Wk mid-band DC gain (f5/f6)^2 times H_t(0) = K.
+        for w in [Weighting::Wk, Weighting::Wd] {
+            assert_eq!(magnitude(w, 0.0), 0.0);
+            assert!(magnitude(w, 1e4) < 1e-4);
+        }
+        // Between f1 and f5 the Wk gain sits near the step's DC gain (f5/f6)^2.
+        let step = (2.37f64 / 3.35).powi(2);
+        let g = magnitude(Weighting::Wk, 1.2);
+        assert!((g - step).abs() < 0.05 * step, "{g} vs {step}");
+    }
+}
