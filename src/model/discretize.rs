@@ -59,7 +59,8 @@ pub fn discretize(
         } else {
             bc.clone_owned()
         };
-        aug.view_mut((0, block(0) + col), (n, 1)).copy_from(&forcing);
+        aug.view_mut((0, block(0) + col), (n, 1))
+            .copy_from(&forcing);
         for k in 0..3 {
             aug[(block(k) + col, block(k + 1) + col)] = 1.0;
         }
@@ -152,8 +153,14 @@ mod tests {
         for i in 0..n {
             let t = i as f64 * dt;
             let k1 = f(t, y);
-            let k2 = f(t + dt / 2.0, [y[0] + dt / 2.0 * k1[0], y[1] + dt / 2.0 * k1[1]]);
-            let k3 = f(t + dt / 2.0, [y[0] + dt / 2.0 * k2[0], y[1] + dt / 2.0 * k2[1]]);
+            let k2 = f(
+                t + dt / 2.0,
+                [y[0] + dt / 2.0 * k1[0], y[1] + dt / 2.0 * k1[1]],
+            );
+            let k3 = f(
+                t + dt / 2.0,
+                [y[0] + dt / 2.0 * k2[0], y[1] + dt / 2.0 * k2[1]],
+            );
             let k4 = f(t + dt, [y[0] + dt * k3[0], y[1] + dt * k3[1]]);
             for j in 0..2 {
                 y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);

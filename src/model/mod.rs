@@ -3,7 +3,18 @@
 #![forbid(unsafe_code)]
 
 pub mod discretize;
+pub mod dynamics;
 pub mod iso2631;
 pub mod metrics;
+pub mod outputs;
+pub mod params;
+pub mod plant;
 pub mod road;
+pub mod road_record;
+pub mod simulator;
+pub mod step_matrices;
 pub mod weighting;
+
+pub use outputs::Outputs;
+pub use params::Params;
+pub use simulator::{Inputs, Simulator};

@@ -147,7 +147,7 @@ impl StateSpace {
             .lu()
             .solve(&rhs)
             .expect("j*w*I - A is singular: pole on the imaginary axis");
-        self.c.map(Complex::from).dot(&x)
+        (self.c.map(Complex::from) * x)[0]
     }
 }
 
@@ -238,6 +238,7 @@ mod tests {
 
     #[test]
     fn state_space_matches_analytic_response() {
+        let mut worst = 0.0f64;
         for (w, n) in [(Weighting::Wk, 8), (Weighting::Wd, 6)] {
             let ss = state_space(w);
             assert_eq!(ss.order(), n);
@@ -247,9 +248,14 @@ mod tests {
                 let h = response(w, f);
                 let hs = ss.frequency_response(f);
                 let rel = (hs - h).norm() / h.norm();
-                assert!(rel < 1e-10, "{w:?} f={f}: ss {hs} vs analytic {h}, rel {rel:e}");
+                assert!(
+                    rel < 1e-10,
+                    "{w:?} f={f}: ss {hs} vs analytic {h}, rel {rel:e}"
+                );
+                worst = worst.max(rel);
             }
         }
+        println!("state space vs analytic response: worst relative error {worst:e}");
     }
 
     #[test]
@@ -267,7 +273,7 @@ mod tests {
 
     #[test]
     fn limits() {
-        // DC blocked, high frequency rolled off, Wk mid-band DC gain (f5/f6)^2 times H_t(0) = K.
+        // DC blocked (H_h), high frequencies rolled off (H_l, H_t).
         for w in [Weighting::Wk, Weighting::Wd] {
             assert_eq!(magnitude(w, 0.0), 0.0);
             assert!(magnitude(w, 1e4) < 1e-4);

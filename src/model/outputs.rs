@@ -1,0 +1,191 @@
+//! Everything the model reports at a communication point, computed from the simulator state.
+
+use super::dynamics::Axis;
+use super::iso2631::{comfort_category, health_index, total_value};
+use super::metrics::Channel;
+use super::params::Point;
+use super::simulator::Simulator;
+
+/// ISO 2631-1 results at one evaluated point (feet or seat).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PointIso {
+    /// Instantaneous Wk-weighted vertical acceleration [m/s2].
+    pub awz: f64,
+    /// Instantaneous Wd-weighted longitudinal acceleration [m/s2].
+    pub awx: f64,
+    /// r.m.s. of `awz` since the start [m/s2].
+    pub awz_rms: f64,
+    /// r.m.s. of `awx` since the start [m/s2].
+    pub awx_rms: f64,
+    /// Total value `sqrt(awx_rms^2 + awz_rms^2)` [m/s2].
+    pub a_v: f64,
+    /// Vibration dose value, vertical [m/s^1.75].
+    pub vdv_z: f64,
+    /// Vibration dose value, longitudinal [m/s^1.75].
+    pub vdv_x: f64,
+    /// Maximum transient vibration value (1 s running r.m.s.), vertical [m/s2].
+    pub mtvv_z: f64,
+    /// Maximum transient vibration value, longitudinal [m/s2].
+    pub mtvv_x: f64,
+    /// Crest factor of `awz` [1].
+    pub crest_z: f64,
+    /// Crest factor of `awx` [1].
+    pub crest_x: f64,
+}
+
+/// All outputs of the model.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// Unweighted vertical acceleration at the feet [m/s2].
+    pub feet_a_z: f64,
+    /// Unweighted longitudinal acceleration at the feet [m/s2].
+    pub feet_a_x: f64,
+    /// Unweighted vertical acceleration at the seat [m/s2].
+    pub seat_a_z: f64,
+    /// Unweighted longitudinal acceleration at the seat [m/s2].
+    pub seat_a_x: f64,
+    /// Unweighted vertical acceleration at the hands [m/s2].
+    pub hands_a_z: f64,
+    /// Unweighted longitudinal acceleration at the hands [m/s2].
+    pub hands_a_x: f64,
+    /// ISO 2631-1 results at the feet.
+    pub feet: PointIso,
+    /// ISO 2631-1 results at the seat.
+    pub seat: PointIso,
+    /// Comfort index = `feet.a_v` [m/s2].
+    pub comfort_index: f64,
+    /// ISO 2631-1 Annex C comfort category 0–5.
+    pub comfort_category: i32,
+    /// Health index `max(feet.awz_rms, 1.4 feet.awx_rms)` [m/s2].
+    pub health_index: f64,
+    /// Health guidance zone: 0 below, 1 inside, 2 above the caution zone.
+    pub health_zone: i32,
+    /// Lower bound of the caution zone for the exposure [m/s2].
+    pub health_lower: f64,
+    /// Upper bound of the caution zone for the exposure [m/s2].
+    pub health_upper: f64,
+    /// Body vertical displacement from equilibrium [m].
+    pub body_z: f64,
+    /// Body pitch, nose up [rad].
+    pub body_pitch: f64,
+    /// Body vertical velocity [m/s].
+    pub body_vz: f64,
+    /// Body pitch rate [rad/s].
+    pub body_pitch_rate: f64,
+    /// Front wheel vertical displacement [m].
+    pub wheel_front_z: f64,
+    /// Front wheel vertical velocity [m/s].
+    pub wheel_front_vz: f64,
+    /// Front tyre contact force [N].
+    pub tire_front_force: f64,
+    /// Rear tyre contact force [N].
+    pub tire_rear_force: f64,
+    /// Front tyre on the road.
+    pub tire_front_contact: bool,
+    /// Rear tyre on the road.
+    pub tire_rear_contact: bool,
+    /// Front suspension force, tension positive [N].
+    pub suspension_force: f64,
+    /// Horizontal fork force `F_s tan(alpha0)` [N].
+    pub fork_horizontal_force: f64,
+    /// Distance travelled [m].
+    pub distance: f64,
+    /// Road height under the front wheel [m].
+    pub road_front: f64,
+    /// Road height under the rear wheel [m].
+    pub road_rear: f64,
+}
+
+/// r.m.s., VDV and crest of a channel including the part since its last grid sample.
+fn channel_iso(ch: &Channel, now: f64, tail: f64) -> (f64, f64, f64, f64) {
+    if tail > 0.0 {
+        let rms = ch.rms_with_tail(now, tail);
+        let peak = ch.peak_with_tail(now);
+        let crest = if rms > 0.0 { peak / rms } else { 0.0 };
+        (rms, ch.vdv_with_tail(now, tail), ch.mtvv(), crest)
+    } else {
+        (ch.rms(), ch.vdv(), ch.mtvv(), ch.crest())
+    }
+}
+
+fn point_iso(z: &Channel, x: &Channel, awz: f64, awx: f64, tail: f64) -> PointIso {
+    let (awz_rms, vdv_z, mtvv_z, crest_z) = channel_iso(z, awz, tail);
+    let (awx_rms, vdv_x, mtvv_x, crest_x) = channel_iso(x, awx, tail);
+    PointIso {
+        awz,
+        awx,
+        awz_rms,
+        awx_rms,
+        a_v: total_value(awx_rms, awz_rms),
+        vdv_z,
+        vdv_x,
+        mtvv_z,
+        mtvv_x,
+        crest_z,
+        crest_x,
+    }
+}
+
+impl Outputs {
+    /// The outputs of a simulator at its current time.
+    pub fn of(sim: &Simulator) -> Outputs {
+        let plant = sim.plant();
+        let p = &plant.params;
+        let mech = &plant.mech;
+        let x = sim.state();
+        let (q, dq) = (&x[0..3], &x[3..6]);
+        let road = sim.road_now();
+        let f_s = mech.suspension_force(q, dq);
+        let (mut f_front, mut f_rear) = mech.contact_forces(q, dq, &road);
+        let (front_contact, rear_contact) = (f_front > 0.0, f_rear > 0.0);
+        if p.tire_liftoff {
+            f_front = f_front.max(0.0);
+            f_rear = f_rear.max(0.0);
+        }
+        let ddq = mech.accelerations(f_s, f_front, f_rear);
+        let acc = |pt: Point, axis| mech.point_acceleration(&ddq, pt, axis);
+        let aw = plant.weighted(x);
+        let ch = sim.channels();
+        let tail = sim.off_grid();
+        let feet = point_iso(&ch[0], &ch[1], aw[0], aw[1], tail);
+        let seat = point_iso(&ch[2], &ch[3], aw[2], aw[3], tail);
+        let health_index = health_index(feet.awx_rms, feet.awz_rms);
+        let exposure = if p.health_exposure > 0.0 {
+            p.health_exposure
+        } else {
+            sim.elapsed()
+        };
+        let (health_lower, health_upper) = p.health.bounds(exposure);
+        Outputs {
+            feet_a_z: acc(p.feet, Axis::Z),
+            feet_a_x: acc(p.feet, Axis::X),
+            seat_a_z: acc(p.seat, Axis::Z),
+            seat_a_x: acc(p.seat, Axis::X),
+            hands_a_z: acc(p.hands, Axis::Z),
+            hands_a_x: acc(p.hands, Axis::X),
+            comfort_index: feet.a_v,
+            comfort_category: comfort_category(feet.a_v),
+            health_index,
+            health_zone: p.health.zone(health_index, exposure),
+            health_lower,
+            health_upper,
+            feet,
+            seat,
+            body_z: q[0],
+            body_pitch: q[1],
+            body_vz: dq[0],
+            body_pitch_rate: dq[1],
+            wheel_front_z: q[2],
+            wheel_front_vz: dq[2],
+            tire_front_force: f_front,
+            tire_rear_force: f_rear,
+            tire_front_contact: front_contact,
+            tire_rear_contact: rear_contact,
+            suspension_force: f_s,
+            fork_horizontal_force: f_s * p.alpha0.tan(),
+            distance: sim.distance(),
+            road_front: road.front,
+            road_rear: road.rear,
+        }
+    }
+}

@@ -1,0 +1,193 @@
+//! Model parameters with their SPEC defaults, and the quantities derived from them.
+
+use super::iso2631::HealthGuidance;
+use super::road::RoadParams;
+
+/// A point of the main body, in the frame of SPEC §1 (x forward, z up, origin midway between
+/// the wheel centres).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Point {
+    /// Longitudinal position [m].
+    pub x: f64,
+    /// Height [m].
+    pub z: f64,
+}
+
+/// Every parameter of the model (SPEC §1–§3), in SI units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Params {
+    /// Scooter frame mass [kg] (default 10.741).
+    pub frame_mass: f64,
+    /// Rider mass [kg] (default 71).
+    pub rider_mass: f64,
+    /// Mass of each wheel [kg] (default 1).
+    pub tire_mass: f64,
+    /// Distance between the wheel centres [m] (default 1.083).
+    pub wheelbase: f64,
+    /// Longitudinal position of the main body's centre of gravity [m] (default 0.0198).
+    pub x_cg: f64,
+    /// Height of the main body's centre of gravity [m] (default 0.6726).
+    pub z_cg: f64,
+    /// Pitch inertia of the main body about its centre of gravity [kg m2] (default 17.2).
+    pub i_pitch: f64,
+    /// Steering column angle from vertical [rad] (default 15 deg).
+    pub alpha0: f64,
+    /// Tyre–road contact stiffness [N/m] (default 1.3e5).
+    pub tire_k: f64,
+    /// Tyre–road contact damping [N s/m] (default 100).
+    pub tire_d: f64,
+    /// Whether a tyre may leave the road (force `max(0, F_c)`); false is the paper's linear model.
+    pub tire_liftoff: bool,
+    /// Front suspension stiffness [N/m] (default 2.4e5).
+    pub suspension_k: f64,
+    /// Front suspension damping ratio [1] (default 0.25, paper eq. 11).
+    pub suspension_zeta: f64,
+    /// Where the rider's feet stand (deck top).
+    pub feet: Point,
+    /// Seat point, for seated scooters.
+    pub seat: Point,
+    /// Handlebar grip.
+    pub hands: Point,
+    /// Gravitational acceleration [m/s2] (default 9.81).
+    pub g: f64,
+    /// Built-in ISO 8608 road.
+    pub road: RoadParams,
+    /// ISO 2631-1 Annex B health guidance zone bounds.
+    pub health: HealthGuidance,
+    /// Exposure duration for the health zone [s]; 0 means the elapsed ride time.
+    pub health_exposure: f64,
+    /// Fixed internal time step [s], aligned to absolute time (default 1 ms).
+    pub step: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            frame_mass: 10.741,
+            rider_mass: 71.0,
+            tire_mass: 1.0,
+            wheelbase: 1.083,
+            x_cg: 0.0198,
+            z_cg: 0.6726,
+            i_pitch: 17.2,
+            alpha0: 15f64.to_radians(),
+            tire_k: 1.3e5,
+            tire_d: 100.0,
+            tire_liftoff: true,
+            suspension_k: 2.4e5,
+            suspension_zeta: 0.25,
+            feet: Point { x: 0.0, z: 0.025 },
+            seat: Point { x: -0.25, z: 0.60 },
+            hands: Point { x: 0.45, z: 1.194 },
+            g: 9.81,
+            road: RoadParams::default(),
+            health: HealthGuidance::default(),
+            health_exposure: 0.0,
+            step: 1e-3,
+        }
+    }
+}
+
+impl Params {
+    /// Main body mass `M = m_frame + m_rider` [kg].
+    pub fn body_mass(&self) -> f64 {
+        self.frame_mass + self.rider_mass
+    }
+    /// Rear axle to centre of gravity `L_b` [m].
+    pub fn l_rear(&self) -> f64 {
+        self.wheelbase / 2.0 + self.x_cg
+    }
+    /// Centre of gravity to the front suspension anchorage `L_f` [m].
+    pub fn l_front(&self) -> f64 {
+        self.wheelbase / 2.0 - self.x_cg
+    }
+    /// Front suspension damping `d_fs = 2 zeta sqrt(k_fs M / 2)` [N s/m] (paper eq. 11).
+    pub fn suspension_d(&self) -> f64 {
+        2.0 * self.suspension_zeta * (self.suspension_k * self.body_mass() / 2.0).sqrt()
+    }
+    /// Static tyre loads `(N0_front, N0_rear)` [N].
+    pub fn preloads(&self) -> (f64, f64) {
+        let (lb, lf) = (self.l_rear(), self.l_front());
+        let weight = self.body_mass() * self.g;
+        let wheel = self.tire_mass * self.g;
+        (
+            weight * lb / (lf + lb) + wheel,
+            weight * lf / (lf + lb) + wheel,
+        )
+    }
+
+    /// Checks the combination of parameters; the message names the offending parameter.
+    pub fn validate(&self) -> Result<(), String> {
+        let finite = [
+            ("frame.mass", self.frame_mass),
+            ("rider.mass", self.rider_mass),
+            ("tire.mass", self.tire_mass),
+            ("geometry.wheelbase", self.wheelbase),
+            ("body.x_cg", self.x_cg),
+            ("body.z_cg", self.z_cg),
+            ("body.I_pitch", self.i_pitch),
+            ("fork.alpha0", self.alpha0),
+            ("tire.k", self.tire_k),
+            ("tire.d", self.tire_d),
+            ("suspension.k", self.suspension_k),
+            ("suspension.zeta", self.suspension_zeta),
+            ("feet.x", self.feet.x),
+            ("feet.z", self.feet.z),
+            ("seat.x", self.seat.x),
+            ("seat.z", self.seat.z),
+            ("hands.x", self.hands.x),
+            ("hands.z", self.hands.z),
+            ("g", self.g),
+            ("health.exposure", self.health_exposure),
+            ("solver.step", self.step),
+        ];
+        if let Some((name, v)) = finite.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(format!("{name} = {v} is not a finite number"));
+        }
+        let positive = [
+            ("frame.mass", self.frame_mass),
+            ("rider.mass", self.rider_mass),
+            ("tire.mass", self.tire_mass),
+            ("geometry.wheelbase", self.wheelbase),
+            ("body.I_pitch", self.i_pitch),
+            ("tire.k", self.tire_k),
+            ("solver.step", self.step),
+        ];
+        if let Some((name, v)) = positive.iter().find(|(_, v)| *v <= 0.0) {
+            return Err(format!("{name} = {v} must be > 0"));
+        }
+        let non_negative = [
+            ("tire.d", self.tire_d),
+            ("suspension.k", self.suspension_k),
+            ("suspension.zeta", self.suspension_zeta),
+            ("g", self.g),
+            ("health.exposure", self.health_exposure),
+        ];
+        if let Some((name, v)) = non_negative.iter().find(|(_, v)| *v < 0.0) {
+            return Err(format!("{name} = {v} must be >= 0"));
+        }
+        if self.x_cg.abs() >= self.wheelbase / 2.0 {
+            return Err(format!(
+                "body.x_cg = {} must lie between the axles (|x_cg| < wheelbase/2 = {})",
+                self.x_cg,
+                self.wheelbase / 2.0
+            ));
+        }
+        if self.alpha0.abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(format!(
+                "fork.alpha0 = {} rad must be below 90 deg from vertical",
+                self.alpha0
+            ));
+        }
+        let periods = 1.0 / self.step;
+        if self.step > 0.01 || (periods - periods.round()).abs() > 1e-6 {
+            return Err(format!(
+                "solver.step = {} s must divide 1 s (for the 1 s MTVV window) and be <= 0.01 s",
+                self.step
+            ));
+        }
+        self.road.validate()?;
+        self.health.validate()?;
+        Ok(())
+    }
+}

@@ -1,0 +1,99 @@
+//! The immutable part of a simulation: parameters, mechanics, the coupled continuous systems of
+//! every contact mode, and where each weighting filter sits in the state.
+
+use nalgebra::DVector;
+
+use super::dynamics::{coupled_system, ContactMode, LinearSystem, Mechanics, CHANNELS, MECH};
+use super::params::Params;
+use super::weighting::state_space;
+
+/// A weighting filter's place in the coupled state and its output row.
+#[derive(Clone, Debug)]
+pub struct FilterBlock {
+    /// First state index of the filter.
+    pub start: usize,
+    /// Output coefficients over the filter's own states (`a_w = c . x[start..]`).
+    pub c: Vec<f64>,
+}
+
+impl FilterBlock {
+    /// End (exclusive) of the filter's states.
+    pub fn end(&self) -> usize {
+        self.start + self.c.len()
+    }
+}
+
+/// Parameters and everything derived from them that never changes during a ride.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    /// The parameters the plant was built from.
+    pub params: Params,
+    /// Mechanics in matrix form.
+    pub mech: Mechanics,
+    /// Coupled continuous systems, indexed by [`ContactMode`] bits.
+    pub systems: Vec<LinearSystem>,
+    /// Filter blocks in [`CHANNELS`] order.
+    pub filters: Vec<FilterBlock>,
+}
+
+impl Plant {
+    /// Builds the plant; the parameters must have been validated.
+    pub fn new(params: &Params) -> Self {
+        let mech = Mechanics::new(params);
+        let systems = (0..4)
+            .map(|m| coupled_system(params, &mech, ContactMode(m)))
+            .collect();
+        let mut start = MECH;
+        let filters = CHANNELS
+            .iter()
+            .map(|(_, axis)| {
+                let ss = state_space(axis.weighting());
+                let block = FilterBlock {
+                    start,
+                    c: ss.c.iter().copied().collect(),
+                };
+                start += ss.a.nrows();
+                block
+            })
+            .collect();
+        Plant {
+            params: params.clone(),
+            mech,
+            systems,
+            filters,
+        }
+    }
+
+    /// Size of the coupled state.
+    pub fn states(&self) -> usize {
+        self.systems[0].a.nrows()
+    }
+
+    /// The weighted accelerations of every channel from a coupled state.
+    pub fn weighted(&self, x: &[f64]) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        for (o, f) in out.iter_mut().zip(&self.filters) {
+            *o =
+                f.c.iter()
+                    .zip(&x[f.start..f.end()])
+                    .map(|(c, x)| c * x)
+                    .sum();
+        }
+        out
+    }
+
+    /// The filter block holding state `row`, if any.
+    pub fn block_of(&self, row: usize) -> Option<&FilterBlock> {
+        self.filters
+            .iter()
+            .find(|f| row >= f.start && row < f.end())
+    }
+
+    /// Coupled state of static equilibrium: positions on the road, everything else at rest.
+    pub fn equilibrium_state(&self, road_front: f64, road_rear: f64) -> DVector<f64> {
+        let q = self.mech.equilibrium(road_front, road_rear);
+        let mut x = DVector::zeros(self.states());
+        x.rows_mut(0, 3).copy_from(&q);
+        x
+    }
+}

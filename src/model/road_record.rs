@@ -1,0 +1,107 @@
+//! The external road as the front wheel met it, recorded against distance, so the rear wheel
+//! crosses exactly the same road one wheelbase later whatever the speed history.
+
+use std::collections::VecDeque;
+
+/// One piece of recorded road: from `start` on, `height + slope * (s - start)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Piece {
+    start: f64,
+    height: f64,
+    slope: f64,
+}
+
+/// Road heights the front wheel has seen, as linear pieces in distance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoadRecord {
+    pieces: VecDeque<Piece>,
+}
+
+impl RoadRecord {
+    /// A record whose first (and so far only) height is `height` at distance `start`; before
+    /// that point the rear wheel sees this first height.
+    pub fn new(start: f64, height: f64) -> Self {
+        let mut pieces = VecDeque::with_capacity(64);
+        pieces.push_back(Piece {
+            start,
+            height,
+            slope: 0.0,
+        });
+        RoadRecord { pieces }
+    }
+
+    /// From distance `start` on, the front wheel meets `height + slope * (s - start)`.
+    pub fn record(&mut self, start: f64, height: f64, slope: f64) {
+        let piece = Piece {
+            start,
+            height,
+            slope,
+        };
+        match self.pieces.back_mut() {
+            // Standing still, the road under the wheel changes in place: keep the latest.
+            Some(last) if last.start >= start => *last = piece,
+            Some(last)
+                if last.slope == slope && last.height + slope * (start - last.start) == height => {}
+            _ => self.pieces.push_back(piece),
+        }
+    }
+
+    /// Forgets the road behind distance `s` (the rear wheel's position never decreases).
+    pub fn forget_before(&mut self, s: f64) {
+        while self.pieces.len() > 1 && self.pieces[1].start <= s {
+            self.pieces.pop_front();
+        }
+    }
+
+    /// Height and slope at distance `s` without forgetting anything.
+    pub fn lookup(&self, s: f64) -> (f64, f64) {
+        // Pieces are few (about a wheelbase's worth); search from the newest.
+        let piece = self
+            .pieces
+            .iter()
+            .rev()
+            .find(|p| p.start <= s)
+            .unwrap_or(&self.pieces[0]);
+        if s < piece.start {
+            return (piece.height, 0.0);
+        }
+        (piece.height + piece.slope * (s - piece.start), piece.slope)
+    }
+
+    /// Number of pieces held (bounded by the wheelbase over the recording interval).
+    pub fn len(&self) -> usize {
+        self.pieces.len()
+    }
+
+    /// Never true: a record always holds its first height.
+    pub fn is_empty(&self) -> bool {
+        self.pieces.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn staircase_is_replayed_in_distance() {
+        let mut r = RoadRecord::new(0.0, 0.1);
+        r.record(1.0, 0.2, 0.0);
+        r.record(2.0, 0.3, 0.5);
+        assert_eq!(r.lookup(-1.0), (0.1, 0.0));
+        assert_eq!(r.lookup(0.5), (0.1, 0.0));
+        assert_eq!(r.lookup(1.0), (0.2, 0.0));
+        assert_eq!(r.lookup(3.0), (0.8, 0.5));
+        r.forget_before(2.1);
+        assert_eq!(r.lookup(2.5), (0.55, 0.5));
+        assert_eq!(r.len(), 1);
+    }
+
+    #[test]
+    fn standing_still_keeps_the_latest_height() {
+        let mut r = RoadRecord::new(0.0, 0.0);
+        r.record(0.0, 0.4, 0.0);
+        assert_eq!(r.len(), 1);
+        assert_eq!(r.lookup(0.0), (0.4, 0.0));
+    }
+}

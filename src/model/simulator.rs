@@ -1,0 +1,397 @@
+//! The step driver: advances the coupled state on a fixed grid aligned to absolute time,
+//! feeds the ISO 2631-1 channels, and handles tyre lift-off and off-grid communication points.
+
+use std::sync::Arc;
+
+use super::dynamics::{ContactMode, RoadSample, MECH};
+use super::metrics::Channel;
+use super::params::Params;
+use super::plant::Plant;
+use super::road::RoadProfile;
+use super::road_record::RoadRecord;
+use super::step_matrices::{StepCache, HERMITE};
+
+/// Sub-steps per internal step while a tyre leaves or meets the road.
+pub const SUBSTEPS: usize = 16;
+/// ISO 2631-1 running r.m.s. window for the MTVV [s].
+pub const MTVV_WINDOW: f64 = 1.0;
+/// Communication points closer than this fraction of a step to a grid point are on it.
+const GRID_SNAP: f64 = 1e-6;
+
+/// Inputs held over a communication step, with optional first derivatives (FMI input
+/// interpolation).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// External road height under the front wheel [m].
+    pub road_height: f64,
+    /// Forward speed [m/s], >= 0.
+    pub speed: f64,
+    /// d road_height / dt [m/s].
+    pub road_height_rate: f64,
+    /// d speed / dt [m/s2].
+    pub speed_rate: f64,
+}
+
+/// A time on the internal grid: grid point `n` plus an offset `frac` in `[0, step)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GridTime {
+    /// Grid points since the start.
+    pub n: u64,
+    /// Offset beyond grid point `n` [s].
+    pub frac: f64,
+}
+
+/// Where the current inputs started to apply.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Segment {
+    at: GridTime,
+    distance: f64,
+    inputs: Inputs,
+}
+
+/// One scooter ride in progress.
+#[derive(Clone, Debug)]
+pub struct Simulator {
+    plant: Arc<Plant>,
+    cache: StepCache,
+    road: RoadProfile,
+    record: RoadRecord,
+    channels: Vec<Channel>,
+    x: Vec<f64>,
+    scratch: Vec<f64>,
+    mode: ContactMode,
+    start_time: f64,
+    now: GridTime,
+    segment: Segment,
+    road_now: RoadSample,
+}
+
+impl Simulator {
+    /// A ride starting at `start_time` in static equilibrium on the road.
+    pub fn new(params: &Params, inputs: Inputs, start_time: f64) -> Result<Self, String> {
+        params.validate()?;
+        check_inputs(&inputs)?;
+        if !start_time.is_finite() {
+            return Err(format!("start time {start_time} is not finite"));
+        }
+        let plant = Arc::new(Plant::new(params));
+        let road = RoadProfile::new(&params.road)?;
+        let channels = (0..4)
+            .map(|_| Channel::new(params.step, MTVV_WINDOW))
+            .collect::<Result<Vec<_>, _>>()?;
+        let origin = GridTime { n: 0, frac: 0.0 };
+        let mut sim = Simulator {
+            x: vec![0.0; plant.states()],
+            scratch: vec![0.0; plant.states()],
+            cache: StepCache::default(),
+            record: RoadRecord::new(0.0, inputs.road_height),
+            road,
+            channels,
+            mode: ContactMode::BOTH,
+            start_time,
+            now: origin,
+            segment: Segment {
+                at: origin,
+                distance: 0.0,
+                inputs,
+            },
+            road_now: RoadSample::default(),
+            plant,
+        };
+        sim.record.record(
+            0.0,
+            inputs.road_height,
+            sim.ext_slope(&inputs, inputs.speed),
+        );
+        sim.road_now = sim.road_at(origin);
+        let x0 = sim
+            .plant
+            .equilibrium_state(sim.road_now.front, sim.road_now.rear);
+        sim.x.copy_from_slice(x0.as_slice());
+        sim.mode = sim.contact_mode(&sim.x, &sim.road_now);
+        let aw = sim.plant.weighted(&sim.x);
+        for (ch, a) in sim.channels.iter_mut().zip(aw) {
+            ch.push(a);
+        }
+        Ok(sim)
+    }
+
+    /// The immutable plant (parameters and matrices).
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+
+    /// The parameters of this ride.
+    pub fn params(&self) -> &Params {
+        &self.plant.params
+    }
+
+    /// Current time [s], from the grid count.
+    pub fn time(&self) -> f64 {
+        self.start_time + self.now.n as f64 * self.params().step + self.now.frac
+    }
+
+    /// Time elapsed since the start [s].
+    pub fn elapsed(&self) -> f64 {
+        self.now.n as f64 * self.params().step + self.now.frac
+    }
+
+    /// Current coupled state.
+    pub fn state(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Road under both wheels now.
+    pub fn road_now(&self) -> RoadSample {
+        self.road_now
+    }
+
+    /// The ISO channels in [`super::dynamics::CHANNELS`] order.
+    pub fn channels(&self) -> &[Channel] {
+        &self.channels
+    }
+
+    /// Offset from the last grid point [s] (0 on the grid).
+    pub fn off_grid(&self) -> f64 {
+        self.now.frac
+    }
+
+    /// Inputs currently applied.
+    pub fn inputs(&self) -> Inputs {
+        self.segment.inputs
+    }
+
+    /// Distance travelled [m].
+    pub fn distance(&self) -> f64 {
+        self.distance_at(self.now)
+    }
+
+    /// Current contact mode.
+    pub fn mode(&self) -> ContactMode {
+        self.mode
+    }
+
+    /// Applies new inputs from now on; the instance is unchanged if they are invalid.
+    pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), String> {
+        check_inputs(&inputs)?;
+        if inputs == self.segment.inputs {
+            return Ok(());
+        }
+        let distance = self.distance();
+        self.segment = Segment {
+            at: self.now,
+            distance,
+            inputs,
+        };
+        let slope = self.ext_slope(&inputs, inputs.speed);
+        self.record.record(distance, inputs.road_height, slope);
+        self.road_now = self.road_at(self.now);
+        Ok(())
+    }
+
+    /// Advances by `dt` seconds (any length; the internal grid stays aligned to absolute time).
+    pub fn advance(&mut self, dt: f64) -> Result<(), String> {
+        if !(dt >= 0.0 && dt.is_finite()) {
+            return Err(format!("step size {dt} must be finite and >= 0"));
+        }
+        let target = self.grid_time(self.elapsed() + dt);
+        while self.now != target {
+            if self.now.n == target.n {
+                self.partial_step(target);
+            } else if self.now.frac > 0.0 {
+                self.partial_step(GridTime {
+                    n: self.now.n + 1,
+                    frac: 0.0,
+                });
+            } else {
+                self.grid_step();
+            }
+        }
+        Ok(())
+    }
+
+    /// The grid time of an elapsed time, snapped to the grid when within [`GRID_SNAP`].
+    fn grid_time(&self, elapsed: f64) -> GridTime {
+        let h = self.params().step;
+        let cells = elapsed / h;
+        let nearest = cells.round();
+        if (cells - nearest).abs() <= GRID_SNAP {
+            return GridTime {
+                n: nearest as u64,
+                frac: 0.0,
+            };
+        }
+        let n = cells.floor();
+        GridTime {
+            n: n as u64,
+            frac: (elapsed - n * h).clamp(0.0, h),
+        }
+    }
+
+    /// Seconds from the start of the current input segment to `at`.
+    fn since_segment(&self, at: GridTime) -> f64 {
+        let cells = at.n as f64 - self.segment.at.n as f64;
+        cells * self.params().step + (at.frac - self.segment.at.frac)
+    }
+
+    fn distance_at(&self, at: GridTime) -> f64 {
+        let tau = self.since_segment(at);
+        let i = &self.segment.inputs;
+        self.segment.distance + i.speed * tau + 0.5 * i.speed_rate * tau * tau
+    }
+
+    /// Slope in distance of the external road held over a segment (0 when standing still).
+    fn ext_slope(&self, inputs: &Inputs, speed: f64) -> f64 {
+        if speed > 0.0 {
+            inputs.road_height_rate / speed
+        } else {
+            0.0
+        }
+    }
+
+    /// Road heights and rates under both wheels at a grid time of the current segment.
+    fn road_at(&self, at: GridTime) -> RoadSample {
+        let tau = self.since_segment(at);
+        let i = &self.segment.inputs;
+        let speed = i.speed + i.speed_rate * tau;
+        let s = self.distance_at(at);
+        let s_rear = s - self.params().wheelbase;
+        let (z_front, slope_front) = self.road.height_and_slope(s);
+        let (z_rear, slope_rear) = self.road.height_and_slope(s_rear);
+        let (ext_rear, ext_slope_rear) = self.record.lookup(s_rear);
+        RoadSample {
+            front: z_front + i.road_height + i.road_height_rate * tau,
+            front_rate: speed * slope_front + i.road_height_rate,
+            rear: z_rear + ext_rear,
+            rear_rate: speed * (slope_rear + ext_slope_rear),
+        }
+    }
+
+    /// Which tyres push on the road in a state (always both for the linear model).
+    fn contact_mode(&self, x: &[f64], road: &RoadSample) -> ContactMode {
+        if !self.params().tire_liftoff {
+            return ContactMode::BOTH;
+        }
+        let (front, rear) = self.plant.mech.contact_forces(&x[0..3], &x[3..MECH], road);
+        ContactMode::new(front > 0.0, rear > 0.0)
+    }
+
+    fn hermite(a: &RoadSample, b: &RoadSample) -> [f64; HERMITE] {
+        [
+            a.front,
+            a.front_rate,
+            b.front,
+            b.front_rate,
+            a.rear,
+            a.rear_rate,
+            b.rear,
+            b.rear_rate,
+        ]
+    }
+
+    /// One full internal step from grid point n to n+1.
+    fn grid_step(&mut self) {
+        let next = GridTime {
+            n: self.now.n + 1,
+            frac: 0.0,
+        };
+        let i = self.segment.inputs;
+        if i.road_height_rate != 0.0 && i.speed_rate != 0.0 {
+            // A ramp at varying speed is not linear in distance: record it piece by piece.
+            let tau = self.since_segment(self.now);
+            let speed = i.speed + i.speed_rate * tau;
+            let slope = self.ext_slope(&i, speed);
+            let height = i.road_height + i.road_height_rate * tau;
+            self.record.record(self.distance(), height, slope);
+        }
+        let road_next = self.road_at(next);
+        let step = self.cache.full(&self.plant, self.mode);
+        step.apply(
+            &self.x,
+            &Self::hermite(&self.road_now, &road_next),
+            &mut self.scratch,
+        );
+        if self.contact_mode(&self.scratch, &road_next) != self.mode {
+            self.substeps(road_next);
+        } else {
+            std::mem::swap(&mut self.x, &mut self.scratch);
+        }
+        self.now = next;
+        self.road_now = road_next;
+        self.mode = self.contact_mode(&self.x, &self.road_now);
+        let aw = self.plant.weighted(&self.x);
+        for (ch, a) in self.channels.iter_mut().zip(aw) {
+            ch.push(a);
+        }
+        let rear = self.distance() - self.params().wheelbase;
+        self.record.forget_before(rear);
+    }
+
+    /// Redoes the current step in [`SUBSTEPS`] pieces, choosing the contact mode at each.
+    fn substeps(&mut self, road_end: RoadSample) {
+        let h = self.params().step / SUBSTEPS as f64;
+        let mut road_a = self.road_now;
+        for k in 1..=SUBSTEPS {
+            let road_b = if k == SUBSTEPS {
+                road_end
+            } else {
+                self.road_at(GridTime {
+                    n: self.now.n,
+                    frac: k as f64 * h,
+                })
+            };
+            let mode = self.contact_mode(&self.x, &road_a);
+            let step = self.cache.sub(&self.plant, mode, SUBSTEPS);
+            step.apply(&self.x, &Self::hermite(&road_a, &road_b), &mut self.scratch);
+            std::mem::swap(&mut self.x, &mut self.scratch);
+            road_a = road_b;
+        }
+    }
+
+    /// A step to `target` within the current cell or to the next grid point.
+    fn partial_step(&mut self, target: GridTime) {
+        let h = self.params().step;
+        let length = if target.n == self.now.n {
+            target.frac - self.now.frac
+        } else {
+            h - self.now.frac
+        };
+        let road_next = self.road_at(target);
+        let step = self.cache.partial(&self.plant, self.mode, length);
+        step.apply(
+            &self.x,
+            &Self::hermite(&self.road_now, &road_next),
+            &mut self.scratch,
+        );
+        std::mem::swap(&mut self.x, &mut self.scratch);
+        self.now = target;
+        self.road_now = road_next;
+        self.mode = self.contact_mode(&self.x, &self.road_now);
+        if target.frac == 0.0 {
+            let aw = self.plant.weighted(&self.x);
+            for (ch, a) in self.channels.iter_mut().zip(aw) {
+                ch.push(a);
+            }
+        }
+    }
+}
+
+/// Rejects inputs the model cannot ride on.
+pub fn check_inputs(i: &Inputs) -> Result<(), String> {
+    let values = [
+        ("road_height", i.road_height),
+        ("speed", i.speed),
+        ("derivative of road_height", i.road_height_rate),
+        ("derivative of speed", i.speed_rate),
+    ];
+    if let Some((name, v)) = values.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(format!("{name} = {v} is not a finite number"));
+    }
+    if i.speed < 0.0 {
+        return Err(format!(
+            "speed = {} m/s is negative; the model rides forwards only",
+            i.speed
+        ));
+    }
+    Ok(())
+}
