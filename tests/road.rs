@@ -281,7 +281,17 @@ fn interpolation_matches_direct_sum() {
         omega_max: 20.0,
         waviness: 1.5,
     };
-    for (name, params) in [("default", RoadParams::default()), ("rough", rough)] {
+    let tiny = RoadParams {
+        length: 1.0,
+        omega_min: TAU,
+        omega_max: 3.0 * TAU,
+        ..RoadParams::default()
+    };
+    for (name, params) in [
+        ("default", RoadParams::default()),
+        ("rough", rough),
+        ("tiny", tiny),
+    ] {
         let road = RoadProfile::new(&params).unwrap();
         let l = params.length;
         let mut s = distances(3000, -3.0 * l, 5.0 * l, 42);
@@ -293,6 +303,16 @@ fn interpolation_matches_direct_sum() {
             road.grid_step()
         );
         assert!(ez < 1e-6, "height error ratio {ez:e}");
+        // The nodes are exact to rounding (the direct sum itself carries ~1e-12: omega*s reaches
+        // 2e4 rad).
+        let step = road.grid_step();
+        let nodes: Vec<f64> = (0..road.grid_len())
+            .step_by(road.grid_len() / 500)
+            .map(|k| k as f64 * step)
+            .collect();
+        let (nz, ndz) = interpolation_error(&road, &nodes);
+        eprintln!("{name}: node error / rms: height {nz:.2e}, slope {ndz:.2e}");
+        assert!(nz < 1e-10 && ndz < 1e-10);
         assert!(edz < 1e-6, "slope error ratio {edz:e}");
     }
 }

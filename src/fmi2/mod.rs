@@ -1,1 +1,15 @@
-//! FMI 2.0 plumbing.
+//! FMI 2.0 Co-Simulation plumbing: the C ABI, one guard, the state machine, the variable table
+//! and the modelDescription generator. Knows nothing of the physics beyond the variable table.
+
+// Names follow the C standard (fmi2OK, fmi2Error, ...).
+#![allow(non_upper_case_globals)]
+
+pub mod abi;
+pub mod calls;
+pub mod ffi;
+pub mod guard;
+pub mod instance;
+pub mod logging;
+pub mod model_description;
+pub mod state_machine;
+pub mod variables;

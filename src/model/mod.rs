@@ -4,6 +4,7 @@
 
 pub mod discretize;
 pub mod dynamics;
+pub mod frequency;
 pub mod iso2631;
 pub mod metrics;
 pub mod outputs;

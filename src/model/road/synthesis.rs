@@ -71,33 +71,80 @@ pub(super) fn grid_size(harmonics: &[Harmonic], i_max: u64, length: f64) -> usiz
 }
 
 impl Table {
-    /// Synthesizes `z + i*z'` in a single complex inverse FFT of size `n` (a power of two,
-    /// `n > 2*i` for every harmonic index `i`); `harmonics[k]` has index `i_min + k`.
+    /// Synthesizes `z + i*z'` on `n` nodes (a power of two, `n >= 16*i` for every harmonic
+    /// index `i`); `harmonics[k]` has index `i_min + k`.
+    ///
+    /// z = sum A sin(w s + p) has bins -i/2*A*e^{ip} at +i and the conjugate at -i, and
+    /// z' = sum A w cos(w s + p) has A*w*e^{ip}/2 at +i and the conjugate at -i. Both are real, so
+    /// the spectrum X = Z + i*Z' transforms back to exactly z + i*z'.
+    ///
+    /// The spectrum is sparse (the default grid is ~350 times oversampled), so instead of one
+    /// size-n transform this runs `k = n/n0` small ones of size `n0 > 2*i_max`: node `m*k + r`
+    /// is `sum_i X_i e^{2 pi i (i r/n)} e^{2 pi i (i m/n0)}`, i.e. bin i of transform r holds
+    /// `X_i*w_i^r` with `w_i = e^{2 pi i i/n}`. Cache-sized transforms and no size-n scratch make
+    /// this several times faster and lighter than the direct transform.
     pub(super) fn synthesize(harmonics: &[Harmonic], i_min: u64, n: usize, length: f64) -> Self {
-        // z = sum A sin(w s + p) has bins -i/2 A e^{ip} at +i and its conjugate at -i;
-        // z' = sum A w cos(w s + p) has A w e^{ip}/2 at +i and its conjugate at -i.
-        // Both are real, so X = Z + i*Z' transforms back to exactly z + i*z'.
-        let mut spectrum = vec![Complex::new(0.0, 0.0); n];
-        for (k, h) in harmonics.iter().enumerate() {
-            let i = (i_min as usize) + k;
-            let (sin_p, cos_p) = h.phase.sin_cos();
-            let e = Complex::new(cos_p, sin_p) * (0.5 * h.amplitude);
-            let j = Complex::new(0.0, 1.0);
-            spectrum[i] = j * (h.omega - 1.0) * e;
-            spectrum[n - i] = j * (h.omega + 1.0) * e.conj();
-        }
-        FftPlanner::new().plan_fft_inverse(n).process(&mut spectrum);
-        let first = spectrum[0];
-        let nodes: Arc<[Node]> = spectrum
+        let i_min = i_min as usize;
+        let i_max = i_min + harmonics.len().saturating_sub(1);
+        let n0 = (4 * i_max).next_power_of_two().clamp(64, n);
+        let k = n / n0;
+        // Transforms per batch: four consecutive nodes fill a 64-byte cache line of the table.
+        let batch = k.min(4);
+
+        // Per harmonic: running spectral values at +i and -i, and the per-transform rotation.
+        let j = Complex::new(0.0, 1.0);
+        let mut state: Vec<(Complex<f64>, Complex<f64>, Complex<f64>)> = harmonics
             .iter()
-            .chain(std::iter::once(&first))
-            .map(|c| Node { z: c.re, dz: c.im })
+            .enumerate()
+            .map(|(idx, h)| {
+                let (sin_p, cos_p) = h.phase.sin_cos();
+                let e = Complex::new(cos_p, sin_p) * (0.5 * h.amplitude);
+                let angle = std::f64::consts::TAU * (i_min + idx) as f64 / n as f64;
+                let (sin_w, cos_w) = angle.sin_cos();
+                (
+                    j * (h.omega - 1.0) * e,
+                    j * (h.omega + 1.0) * e.conj(),
+                    Complex::new(cos_w, sin_w),
+                )
+            })
             .collect();
-        let step = length / n as f64;
+
+        let fft = FftPlanner::new().plan_fft_inverse(n0);
+        let mut scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
+        let mut bufs = vec![vec![Complex::new(0.0, 0.0); n0]; batch];
+        // Allocated in place (TrustedLen collect), so the 16 MiB table is never copied.
+        let mut nodes: Arc<[Node]> = std::iter::repeat(Node { z: 0.0, dz: 0.0 })
+            .take(n + 1)
+            .collect();
+        let Some(table) = Arc::get_mut(&mut nodes) else {
+            unreachable!("a freshly collected Arc is unique")
+        };
+        for r0 in (0..k).step_by(batch) {
+            for buf in bufs.iter_mut() {
+                buf.fill(Complex::new(0.0, 0.0));
+                for (idx, (pos, neg, w)) in state.iter_mut().enumerate() {
+                    let i = i_min + idx;
+                    buf[i] = *pos;
+                    buf[n0 - i] = *neg;
+                    *pos *= *w;
+                    *neg *= w.conj();
+                }
+                fft.process_with_scratch(buf, &mut scratch);
+            }
+            for (m, row) in table[..n].chunks_exact_mut(k).enumerate() {
+                for (node, buf) in row[r0..r0 + batch].iter_mut().zip(&bufs) {
+                    *node = Node {
+                        z: buf[m].re,
+                        dz: buf[m].im,
+                    };
+                }
+            }
+        }
+        table[n] = table[0];
         Self {
             nodes,
             length,
-            step,
+            step: length / n as f64,
             inv_step: n as f64 / length,
         }
     }

@@ -1,0 +1,424 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{dde5eda0-bf39-b6ba-fd1a-32753ed8f653}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s1.75">
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/m">
+      <BaseUnit m="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Lifecycle calls: instantiation, initialisation, reset, termination"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls whose values were rejected (fmi2Discard)"/>
+    <Category name="logStatusError" description="Calls that failed (fmi2Error): illegal call sequences, bad arguments"/>
+    <Category name="logStatusFatal" description="Internal faults (fmi2Fatal)"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="180" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="road_height" valueReference="1" description="External road elevation under the front wheel, added to the built-in road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed" valueReference="2" description="Forward speed" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" start="5.555555555555555"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame.mass" valueReference="100" description="Scooter frame mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="10.741"/>
+    </ScalarVariable>
+    <ScalarVariable name="rider.mass" valueReference="101" description="Standing rider mass (rigid with the frame)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="71.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.mass" valueReference="102" description="Mass of each wheel (point mass)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="geometry.wheelbase" valueReference="103" description="Distance between the wheel centres" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.083"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.x_cg" valueReference="104" description="Longitudinal position of the main body&apos;s centre of gravity (x forward, origin midway between the wheels)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0198"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z_cg" valueReference="105" description="Height of the main body&apos;s centre of gravity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6726"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.I_pitch" valueReference="106" description="Pitch inertia of frame + rider about their common centre of gravity (project estimate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="17.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="fork.alpha0" valueReference="107" description="Steering column angle from vertical (project estimate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.5" max="1.5" start="0.2617993877991494"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.k" valueReference="108" description="Tyre-road contact stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="130000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.d" valueReference="109" description="Tyre-road contact damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.liftoff" valueReference="110" description="Tyres may leave the road (force max(0, F_c)); false = the paper&apos;s linear model" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.k" valueReference="111" description="Front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="240000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.zeta" valueReference="112" description="Front suspension damping ratio (paper eq. 11)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.x" valueReference="113" description="Feet point, longitudinal position (deck top)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.z" valueReference="114" description="Feet point, height (deck top)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.x" valueReference="115" description="Seat point, longitudinal position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.z" valueReference="116" description="Seat point, height" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="hands.x" valueReference="117" description="Handlebar point, longitudinal position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.45"/>
+    </ScalarVariable>
+    <ScalarVariable name="hands.z" valueReference="118" description="Handlebar point, height" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.194"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="119" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.phi0" valueReference="120" description="ISO 8608 road PSD Phi(Omega0) at Omega0 = 1 rad/m (AB 2e-6, BC 8e-6, CD 32e-6, DE 128e-6, EF 512e-6); 0 = flat built-in road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0" start="2e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.seed" valueReference="121" description="Seed of the road phases (ChaCha20): the same seed gives the same road everywhere" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.amplitude" valueReference="122" description="Amplitude convention: 1 = iso A_i = sqrt(2 Phi dOmega); 2 = paper eq. 18 A_i = sqrt(Phi dOmega/pi)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.length" valueReference="123" description="Road period: harmonics on the grid dOmega = 2 pi/length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.omega_min" valueReference="124" description="Lowest angular spatial frequency of the road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" min="0" start="0.06283185307179587"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.omega_max" valueReference="125" description="Highest angular spatial frequency of the road" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" min="0" start="18.84955592153876"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.waviness" valueReference="126" description="ISO 8608 waviness w in Phi = phi0 (Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="health.exposure" valueReference="127" description="Exposure duration for the health zone; 0 = the elapsed ride time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="health.lower_8h" valueReference="128" description="Lower bound of the ISO 2631-1 Annex B caution zone for 8 h" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="0.45"/>
+    </ScalarVariable>
+    <ScalarVariable name="health.upper_8h" valueReference="129" description="Upper bound of the ISO 2631-1 Annex B caution zone for 8 h" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="health.equation" valueReference="130" description="Caution zone scaling with exposure: 1 = eq. B.1 (T^-1/2), 2 = eq. B.2 (T^-1/4)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.step" valueReference="131" description="Fixed internal time step, aligned to absolute time; must divide 1 s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-5" max="0.01" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.d" valueReference="300" description="Front suspension damping 2 zeta sqrt(k M/2) (paper eq. 11)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.mass" valueReference="301" description="Main body mass, frame + rider" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.a_z" valueReference="500" description="Vertical acceleration at the feet (unweighted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.a_x" valueReference="501" description="Longitudinal acceleration at the feet (unweighted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.a_z" valueReference="502" description="Vertical acceleration at the seat (unweighted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.a_x" valueReference="503" description="Longitudinal acceleration at the seat (unweighted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="hands.a_z" valueReference="504" description="Vertical acceleration at the handlebar (unweighted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="hands.a_x" valueReference="505" description="Longitudinal acceleration at the handlebar (unweighted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.awz" valueReference="510" description="Wk-weighted vertical acceleration at the feet" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.awx" valueReference="511" description="Wd-weighted longitudinal acceleration at the feet" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.awz_rms" valueReference="512" description="r.m.s. of feet.awz since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.awx_rms" valueReference="513" description="r.m.s. of feet.awx since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.a_v" valueReference="514" description="Total value sqrt(awx_rms^2 + awz_rms^2) at the feet" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.vdv_z" valueReference="515" description="Vibration dose value of feet.awz" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.vdv_x" valueReference="516" description="Vibration dose value of feet.awx" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.mtvv_z" valueReference="517" description="Maximum 1 s running r.m.s. of feet.awz" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.mtvv_x" valueReference="518" description="Maximum 1 s running r.m.s. of feet.awx" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.crest_z" valueReference="519" description="Crest factor of feet.awz" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="feet.crest_x" valueReference="520" description="Crest factor of feet.awx" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.awz" valueReference="530" description="Wk-weighted vertical acceleration at the seat" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.awx" valueReference="531" description="Wd-weighted longitudinal acceleration at the seat" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.awz_rms" valueReference="532" description="r.m.s. of seat.awz since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.awx_rms" valueReference="533" description="r.m.s. of seat.awx since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.a_v" valueReference="534" description="Total value sqrt(awx_rms^2 + awz_rms^2) at the seat" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.vdv_z" valueReference="535" description="Vibration dose value of seat.awz" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.vdv_x" valueReference="536" description="Vibration dose value of seat.awx" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.mtvv_z" valueReference="537" description="Maximum 1 s running r.m.s. of seat.awz" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.mtvv_x" valueReference="538" description="Maximum 1 s running r.m.s. of seat.awx" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.crest_z" valueReference="539" description="Crest factor of seat.awz" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.crest_x" valueReference="540" description="Crest factor of seat.awx" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.index" valueReference="550" description="Comfort index = feet.a_v" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.category" valueReference="551" description="ISO 2631-1 Annex C: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable (highest band reached)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="health.index" valueReference="552" description="Health index max(feet.awz_rms, 1.4 feet.awx_rms) (applied at the feet of a standing rider)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="health.zone" valueReference="553" description="ISO 2631-1 Annex B caution zone: 0 below, 1 inside, 2 above" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="health.lower" valueReference="554" description="Lower bound of the caution zone for the exposure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="health.upper" valueReference="555" description="Upper bound of the caution zone for the exposure" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.z" valueReference="560" description="Main body vertical displacement from static equilibrium" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch" valueReference="561" description="Main body pitch, nose up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.vz" valueReference="562" description="Main body vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch_rate" valueReference="563" description="Main body pitch rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_front.z" valueReference="564" description="Front wheel vertical displacement from static equilibrium" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_front.vz" valueReference="565" description="Front wheel vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front_force" valueReference="566" description="Front tyre contact force, compression positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear_force" valueReference="567" description="Rear tyre contact force, compression positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front_contact" valueReference="568" description="Front tyre on the road (linear contact force &gt; 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear_contact" valueReference="569" description="Rear tyre on the road (linear contact force &gt; 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.force" valueReference="570" description="Front suspension force (vertical component), tension positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="fork.horizontal_force" valueReference="571" description="Horizontal fork force F_s tan(alpha0) (paper eq. 8)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="distance" valueReference="572" description="Distance travelled" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.front" valueReference="573" description="Road height under the front wheel (built-in + external)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.rear" valueReference="574" description="Road height under the rear wheel (the front wheel&apos;s road one wheelbase later)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,395 @@
+//! The exported FMI 2.0 functions: one-to-three-line trampolines into [`super::guard`].
+//! Each function is specified by the FMI 2.0 standard; its contract is documented there.
+#![allow(non_snake_case, missing_docs, clippy::missing_safety_doc)]
+
+use super::calls::{self, *};
+use super::ffi::*;
+use super::guard::{contained, with_instance};
+use super::state_machine::Call;
+use super::variables::{Kind, Value};
+
+fn real(v: Value) -> fmi2Real {
+    match v {
+        Value::Real(x) => x,
+        _ => unreachable!("Real variables hold reals"),
+    }
+}
+fn integer(v: Value) -> fmi2Integer {
+    match v {
+        Value::Integer(i) => i,
+        _ => unreachable!("Integer variables hold integers"),
+    }
+}
+fn boolean(v: Value) -> fmi2Boolean {
+    match v {
+        Value::Boolean(b) => b as fmi2Boolean,
+        _ => unreachable!("Boolean variables hold booleans"),
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+    static_str(c"default")
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+    static_str(c"2.0")
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    _resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    contained(std::ptr::null_mut(), || unsafe {
+        calls::instantiate(name, fmu_type, guid, functions, logging_on)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    contained((), || unsafe { free_instance(c) })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, Call::SetDebugLogging, "fmi2SetDebugLogging", |i| {
+        set_debug_logging(i, on, n, categories)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    with_instance(c, Call::SetupExperiment, "fmi2SetupExperiment", |i| {
+        setup_experiment(i, tolerance_defined, tolerance, start, stop_defined, stop)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(
+        c,
+        Call::EnterInitializationMode,
+        "fmi2EnterInitializationMode",
+        |i| i.enter_initialization(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(
+        c,
+        Call::ExitInitializationMode,
+        "fmi2ExitInitializationMode",
+        |i| i.exit_initialization(),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    with_instance(c, Call::Terminate, "fmi2Terminate", |i| i.terminate())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    with_instance(c, Call::Reset, "fmi2Reset", |i| i.reset())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, Call::Get, "fmi2GetReal", |i| {
+        get(i, Kind::Real, vr, n, value, real)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, Call::Get, "fmi2GetInteger", |i| {
+        get(i, Kind::Integer, vr, n, value, integer)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, Call::Get, "fmi2GetBoolean", |i| {
+        get(i, Kind::Boolean, vr, n, value, boolean)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(c, Call::Get, "fmi2GetString", |_| strings(vr, n))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, Call::SetInput, "fmi2SetReal", |i| {
+        set(i, Kind::Real, vr, n, value, Value::Real)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, Call::SetInput, "fmi2SetInteger", |i| {
+        set(i, Kind::Integer, vr, n, value, Value::Integer)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, Call::SetInput, "fmi2SetBoolean", |i| {
+        set(i, Kind::Boolean, vr, n, value, |b| {
+            Value::Boolean(b != fmi2False)
+        })
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, Call::SetInput, "fmi2SetString", |_| strings(vr, n))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance(c, Call::FmuState, "fmi2GetFMUstate", |i| {
+        get_state(i, state)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with_instance(c, Call::FmuState, "fmi2SetFMUstate", |i| {
+        set_state(i, state)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, Call::FmuState, "fmi2FreeFMUstate", |_| free_state(state))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    _state: fmi2FMUstate,
+    _size: *mut usize,
+) -> fmi2Status {
+    with_instance(c, Call::FmuState, "fmi2SerializedFMUstateSize", |_| {
+        unsupported("serializing the FMU state")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    _state: fmi2FMUstate,
+    _bytes: *mut fmi2Byte,
+    _size: usize,
+) -> fmi2Status {
+    with_instance(c, Call::FmuState, "fmi2SerializeFMUstate", |_| {
+        unsupported("serializing the FMU state")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    _bytes: *const fmi2Byte,
+    _size: usize,
+    _state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, Call::FmuState, "fmi2DeSerializeFMUstate", |_| {
+        unsupported("deserializing the FMU state")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _unknowns: *const fmi2ValueReference,
+    _n_unknowns: usize,
+    _knowns: *const fmi2ValueReference,
+    _n_knowns: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(
+        c,
+        Call::DirectionalDerivative,
+        "fmi2GetDirectionalDerivative",
+        |_| unsupported("fmi2GetDirectionalDerivative"),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(
+        c,
+        Call::SetRealInputDerivatives,
+        "fmi2SetRealInputDerivatives",
+        |i| set_input_derivatives(i, vr, n, order, value),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(
+        c,
+        Call::GetRealOutputDerivatives,
+        "fmi2GetRealOutputDerivatives",
+        |_| unsupported("output derivatives (maxOutputDerivativeOrder = 0)"),
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    current: fmi2Real,
+    step: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, Call::DoStep, "fmi2DoStep", |i| do_step(i, current, step))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    with_instance(c, Call::CancelStep, "fmi2CancelStep", |_| {
+        unsupported("fmi2CancelStep (steps are synchronous)")
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    with_instance(c, Call::Status, "fmi2GetStatus", |_| {
+        status(value, (kind == fmi2DoStepStatus).then_some(fmi2OK), kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, Call::Status, "fmi2GetRealStatus", |i| {
+        status(
+            value,
+            (kind == fmi2LastSuccessfulTime).then(|| i.time()),
+            kind,
+        )
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, Call::Status, "fmi2GetIntegerStatus", |_| {
+        status(value, None, kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, Call::Status, "fmi2GetBooleanStatus", |_| {
+        status(value, (kind == fmi2Terminated).then_some(fmi2False), kind)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(c, Call::Status, "fmi2GetStringStatus", |_| {
+        status(
+            value,
+            (kind == fmi2PendingStatus).then_some(c"".as_ptr()),
+            kind,
+        )
+    })
+}

@@ -1,0 +1,303 @@
+//! The bodies of the exported functions: decode C arguments and call the instance.
+
+use std::ffi::CStr;
+
+use super::ffi::*;
+use super::guard::{slice, slice_mut, worst};
+use super::instance::{CallResult, Failure, Instance, Snapshot};
+use super::logging::Logger;
+use super::model_description::guid;
+use super::variables::{Kind, Value};
+
+/// Marks FMU-state boxes handed to the master.
+pub const STATE_MAGIC: u64 = 0x73_74_61_74_65_5f_65_73; // "state_es"
+
+/// An FMU state as handed to the master.
+pub struct StateBox {
+    magic: u64,
+    snapshot: Snapshot,
+}
+
+/// A string argument, or None if null or not UTF-8.
+///
+/// # Safety
+/// `s` must be null or a NUL-terminated string.
+pub unsafe fn string_arg<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        None
+    } else {
+        CStr::from_ptr(s).to_str().ok()
+    }
+}
+
+/// fmi2Instantiate: validates every argument before allocating.
+///
+/// # Safety
+/// Pointer arguments must be null or valid as the FMI standard describes.
+pub unsafe fn instantiate(
+    name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let Some(functions) = functions.as_ref() else {
+        return std::ptr::null_mut();
+    };
+    let given_name = string_arg(name).unwrap_or("");
+    let logger = Logger::new(
+        functions.logger,
+        functions.componentEnvironment,
+        if given_name.is_empty() {
+            "escooter"
+        } else {
+            given_name
+        },
+        logging_on != fmi2False,
+    );
+    let refuse = |why: String| {
+        logger.log(fmi2Error, &format!("fmi2Instantiate: {why}"));
+        std::ptr::null_mut()
+    };
+    if given_name.is_empty() {
+        return refuse("instanceName must be a non-empty UTF-8 string".into());
+    }
+    if fmu_type != fmi2CoSimulation {
+        return refuse(format!(
+            "fmuType {fmu_type} is not supported: this FMU is Co-Simulation only (fmi2CoSimulation = 1)"
+        ));
+    }
+    match string_arg(fmu_guid) {
+        Some(g) if g == guid() => {}
+        g => {
+            return refuse(format!(
+                "GUID {:?} does not match this binary's {} (modelDescription.xml and binary from different builds?)",
+                g.unwrap_or("(null)"),
+                guid()
+            ))
+        }
+    }
+    logger.log(fmi2OK, "fmi2Instantiate: instance created");
+    Box::into_raw(Box::new(Instance::new(logger))) as fmi2Component
+}
+
+/// fmi2SetDebugLogging.
+///
+/// # Safety
+/// `categories` must point to `n` strings when not null.
+pub unsafe fn set_debug_logging(
+    i: &mut Instance,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> CallResult {
+    let cats = slice(categories, n, "categories")?;
+    let names = cats
+        .iter()
+        .map(|&c| {
+            string_arg(c)
+                .map(str::to_string)
+                .ok_or_else(|| Failure::error("a category name is NULL or not UTF-8"))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let which = if n == 0 { None } else { Some(names.as_slice()) };
+    i.logger
+        .set_categories(on != fmi2False, which)
+        .map_err(Failure::error)?;
+    Ok(fmi2OK)
+}
+
+/// fmi2SetupExperiment.
+pub fn setup_experiment(
+    i: &mut Instance,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: f64,
+    start: f64,
+    stop_defined: fmi2Boolean,
+    stop: f64,
+) -> CallResult {
+    // The grid is exact to the model's own accuracy: a requested tolerance changes nothing.
+    i.setup_experiment(start, (stop_defined != fmi2False).then_some(stop))
+}
+
+/// fmi2GetReal/Integer/Boolean: reads each value reference.
+///
+/// # Safety
+/// `vr` and `out` must hold `n` elements when not null.
+pub unsafe fn get<T>(
+    i: &mut Instance,
+    kind: Kind,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    out: *mut T,
+    convert: fn(Value) -> T,
+) -> CallResult {
+    let vrs = slice(vr, n, "vr")?;
+    let out = slice_mut(out, n, "value")?;
+    for (o, &r) in out.iter_mut().zip(vrs) {
+        *o = convert(i.get(kind, r)?);
+    }
+    Ok(fmi2OK)
+}
+
+/// fmi2SetReal/Integer/Boolean: writes each value; stops at the first rejected one.
+///
+/// # Safety
+/// `vr` and `values` must hold `n` elements when not null.
+pub unsafe fn set<T: Copy>(
+    i: &mut Instance,
+    kind: Kind,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *const T,
+    convert: fn(T) -> Value,
+) -> CallResult {
+    let vrs = slice(vr, n, "vr")?;
+    let values = slice(values, n, "value")?;
+    let mut status = fmi2OK;
+    for (&r, &v) in vrs.iter().zip(values) {
+        status = worst(status, i.set(kind, r, convert(v))?);
+    }
+    Ok(status)
+}
+
+/// fmi2GetString/fmi2SetString: the model has no String variables.
+///
+/// # Safety
+/// `vr` must hold `n` elements when not null.
+pub unsafe fn strings(vr: *const fmi2ValueReference, n: usize) -> CallResult {
+    match slice(vr, n, "vr")?.first() {
+        None => Ok(fmi2OK),
+        Some(r) => Err(Failure::error(format!(
+            "no String variable has value reference {r}"
+        ))),
+    }
+}
+
+/// fmi2SetRealInputDerivatives.
+///
+/// # Safety
+/// Arrays must hold `n` elements when not null.
+pub unsafe fn set_input_derivatives(
+    i: &mut Instance,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> CallResult {
+    let vrs = slice(vr, n, "vr")?;
+    let orders = slice(order, n, "order")?;
+    let values = slice(value, n, "value")?;
+    for k in 0..n {
+        i.set_input_derivative(vrs[k], orders[k], values[k])?;
+    }
+    Ok(fmi2OK)
+}
+
+/// fmi2DoStep.
+pub fn do_step(i: &mut Instance, current: f64, step: f64) -> CallResult {
+    i.do_step(current, step)
+}
+
+/// fmi2GetFMUstate: allocates a new state or overwrites the one given.
+///
+/// # Safety
+/// `state` must be a valid pointer to a state slot.
+pub unsafe fn get_state(i: &mut Instance, state: *mut fmi2FMUstate) -> CallResult {
+    let slot = state
+        .as_mut()
+        .ok_or_else(|| Failure::error("FMUstate pointer is NULL"))?;
+    let snapshot = i.snapshot();
+    match state_box(*slot) {
+        Some(existing) => existing.snapshot = snapshot,
+        None if slot.is_null() => {
+            *slot = Box::into_raw(Box::new(StateBox {
+                magic: STATE_MAGIC,
+                snapshot,
+            })) as fmi2FMUstate
+        }
+        None => return Err(Failure::error("FMUstate is not a state of this FMU")),
+    }
+    Ok(fmi2OK)
+}
+
+/// fmi2SetFMUstate.
+///
+/// # Safety
+/// `state` must be null or a state from fmi2GetFMUstate.
+pub unsafe fn set_state(i: &mut Instance, state: fmi2FMUstate) -> CallResult {
+    let b = state_box(state)
+        .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
+    i.restore(&b.snapshot);
+    Ok(fmi2OK)
+}
+
+/// fmi2FreeFMUstate.
+///
+/// # Safety
+/// `state` must be a valid pointer to a state slot.
+pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
+    let slot = state
+        .as_mut()
+        .ok_or_else(|| Failure::error("FMUstate pointer is NULL"))?;
+    if slot.is_null() {
+        return Ok(fmi2OK);
+    }
+    let b =
+        state_box(*slot).ok_or_else(|| Failure::error("FMUstate is not a state of this FMU"))?;
+    b.magic = 0;
+    drop(Box::from_raw(b as *mut StateBox));
+    *slot = std::ptr::null_mut();
+    Ok(fmi2OK)
+}
+
+unsafe fn state_box<'a>(state: fmi2FMUstate) -> Option<&'a mut StateBox> {
+    if state.is_null() || (state as usize) % std::mem::align_of::<StateBox>() != 0 {
+        return None;
+    }
+    let b = &mut *(state as *mut StateBox);
+    (b.magic == STATE_MAGIC).then_some(b)
+}
+
+/// Capabilities this FMU declares false answer with a clear error.
+pub fn unsupported(what: &str) -> CallResult {
+    Err(Failure::error(format!(
+        "{what} is not supported (see the capability flags in modelDescription.xml)"
+    )))
+}
+
+/// fmi2GetStatus / fmi2Get*Status.
+///
+/// # Safety
+/// `value` must be a valid pointer.
+pub unsafe fn status<T>(value: *mut T, answer: Option<T>, kind: fmi2StatusKind) -> CallResult {
+    let value = value
+        .as_mut()
+        .ok_or_else(|| Failure::error("value pointer is NULL"))?;
+    match answer {
+        Some(a) => {
+            *value = a;
+            Ok(fmi2OK)
+        }
+        None => Err(Failure::discard(format!(
+            "status kind {kind} is not available for this type (steps are synchronous)"
+        ))),
+    }
+}
+
+/// fmi2FreeInstance.
+///
+/// # Safety
+/// `c` must be null or an instance pointer.
+pub unsafe fn free_instance(c: fmi2Component) {
+    if let Some(i) = super::guard::instance(c) {
+        i.logger.log(fmi2OK, "fmi2FreeInstance: instance freed");
+        i.magic = 0;
+        drop(Box::from_raw(i as *mut Instance));
+    }
+}
+
+/// Static strings returned by fmi2GetTypesPlatform and fmi2GetVersion.
+pub fn static_str(s: &'static CStr) -> *const fmi2Char {
+    s.as_ptr()
+}

@@ -1,0 +1,133 @@
+//! The one choke point every exported function goes through: pointer checks, the state
+//! machine, panic containment, status mapping and logging.
+
+use std::any::Any;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::ffi::{fmi2Component, fmi2Error, fmi2OK, fmi2Status};
+use super::instance::{CallResult, Failure, Instance, INSTANCE_MAGIC};
+use super::state_machine::{allowed, Call};
+
+/// The live instance behind a component pointer, if it looks like one of ours.
+///
+/// # Safety
+/// `c` must be null or a pointer returned by fmi2Instantiate and not yet freed; a foreign or
+/// freed pointer is refused only when its memory still reads as such (best effort).
+pub unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
+    if c.is_null() || (c as usize) % std::mem::align_of::<Instance>() != 0 {
+        return None;
+    }
+    let inst = &mut *(c as *mut Instance);
+    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+}
+
+/// Runs `body` on the instance behind `c` if `call` is legal in its state.
+///
+/// # Safety
+/// As for [`instance`].
+pub unsafe fn with_instance(
+    c: fmi2Component,
+    call: Call,
+    function: &str,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
+    let Some(inst) = instance(c) else {
+        // Without an instance there is no logger to tell.
+        return fmi2Error;
+    };
+    if !allowed(call, inst.state()) {
+        inst.logger.log(
+            fmi2Error,
+            &format!(
+                "{function}: illegal call in state {:?} (see the FMI 2.0 co-simulation state machine)",
+                inst.state()
+            ),
+        );
+        return fmi2Error;
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| body(&mut *inst)));
+    match result {
+        Ok(Ok(status)) => status,
+        Ok(Err(Failure { status, message })) => {
+            inst.logger.log(status, &format!("{function}: {message}"));
+            status
+        }
+        Err(panic) => {
+            inst.poison();
+            inst.logger.log(
+                fmi2Error,
+                &format!(
+                    "{function}: internal error ({}); the instance can now only be reset or freed",
+                    panic_message(&panic)
+                ),
+            );
+            fmi2Error
+        }
+    }
+}
+
+/// Runs a call that needs no instance, containing any panic.
+pub fn contained<T>(fallback: T, body: impl FnOnce() -> T) -> T {
+    catch_unwind(AssertUnwindSafe(body)).unwrap_or(fallback)
+}
+
+/// The text of a caught panic.
+pub fn panic_message(panic: &Box<dyn Any + Send>) -> String {
+    if let Some(s) = panic.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = panic.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "panic".to_string()
+    }
+}
+
+/// A slice from a C array, refusing null pointers and implausible lengths.
+///
+/// # Safety
+/// `ptr` must point to at least `n` valid elements when it is not null.
+pub unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    check_array(ptr.is_null(), n, what)?;
+    Ok(std::slice::from_raw_parts(ptr, n))
+}
+
+/// A mutable slice from a C array, refusing null pointers and implausible lengths.
+///
+/// # Safety
+/// `ptr` must point to at least `n` valid elements when it is not null.
+pub unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    check_array(ptr.is_null(), n, what)?;
+    Ok(std::slice::from_raw_parts_mut(ptr, n))
+}
+
+/// Longest array any call accepts; longer is taken as a corrupt length.
+pub const MAX_ARRAY: usize = 1 << 20;
+
+fn check_array(null: bool, n: usize, what: &str) -> Result<(), Failure> {
+    if null {
+        return Err(Failure::error(format!(
+            "{what} is NULL but {n} elements were announced"
+        )));
+    }
+    if n > MAX_ARRAY {
+        return Err(Failure::error(format!(
+            "{what}: {n} elements is not a plausible length (at most {MAX_ARRAY})"
+        )));
+    }
+    Ok(())
+}
+
+/// OK when every element was OK, else the worst status seen.
+pub fn worst(a: fmi2Status, b: fmi2Status) -> fmi2Status {
+    if a == fmi2OK {
+        b
+    } else {
+        a.max(b)
+    }
+}

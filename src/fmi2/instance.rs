@@ -1,0 +1,320 @@
+//! One FMU instance: the FMI-side bookkeeping around a [`Simulator`].
+
+use super::ffi::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status};
+use super::logging::Logger;
+use super::state_machine::State;
+use super::variables::{default_inputs, find, Access, Kind, Value};
+use crate::model::{Inputs, Outputs, Params, Simulator};
+
+/// A refused or failed call: the status to return and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// fmi2Discard or fmi2Error.
+    pub status: fmi2Status,
+    /// What went wrong, for the master's log.
+    pub message: String,
+}
+
+impl Failure {
+    /// A call that had no effect because something about it was wrong.
+    pub fn error(message: impl Into<String>) -> Self {
+        Failure {
+            status: fmi2Error,
+            message: message.into(),
+        }
+    }
+    /// A value that was rejected; the instance keeps its last good state.
+    pub fn discard(message: impl Into<String>) -> Self {
+        Failure {
+            status: fmi2Discard,
+            message: message.into(),
+        }
+    }
+}
+
+/// Result of an API call body.
+pub type CallResult = Result<fmi2Status, Failure>;
+
+/// Everything an instance is, apart from its logger: what fmi2GetFMUstate saves.
+#[derive(Clone, Debug)]
+pub struct Snapshot {
+    /// State-machine state.
+    pub state: State,
+    /// Parameters as set by the master.
+    pub params: Params,
+    /// Inputs as set by the master.
+    pub inputs: Inputs,
+    /// fmi2SetupExperiment start time.
+    pub start_time: f64,
+    /// fmi2SetupExperiment stop time, if defined.
+    pub stop_time: Option<f64>,
+    /// The ride, once built (initialisation mode onwards).
+    pub sim: Option<Simulator>,
+}
+
+/// Marks live instances so that a stale or foreign pointer is refused where it can be noticed.
+pub const INSTANCE_MAGIC: u64 = 0x65_73_63_6f_6f_74_65_72; // "escooter"
+
+/// An FMU instance.
+#[derive(Debug)]
+pub struct Instance {
+    /// [`INSTANCE_MAGIC`] while alive.
+    pub magic: u64,
+    /// The master's logger.
+    pub logger: Logger,
+    /// All simulation data.
+    pub data: Snapshot,
+    outputs: Option<Outputs>,
+}
+
+impl Snapshot {
+    fn fresh() -> Self {
+        Snapshot {
+            state: State::Instantiated,
+            params: Params::default(),
+            inputs: default_inputs(),
+            start_time: 0.0,
+            stop_time: None,
+            sim: None,
+        }
+    }
+}
+
+const TIME_TOLERANCE: f64 = 1e-9;
+
+impl Instance {
+    /// A new instance in the Instantiated state.
+    pub fn new(logger: Logger) -> Self {
+        Instance {
+            magic: INSTANCE_MAGIC,
+            logger,
+            data: Snapshot::fresh(),
+            outputs: None,
+        }
+    }
+
+    /// Current state.
+    pub fn state(&self) -> State {
+        self.data.state
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
+        if !start.is_finite() {
+            return Err(Failure::error(format!("start time {start} is not finite")));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(Failure::error(format!(
+                    "stop time {stop} must be finite and >= start time {start}"
+                )));
+            }
+        }
+        self.data.start_time = start;
+        self.data.stop_time = stop;
+        Ok(fmi2OK)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization(&mut self) -> CallResult {
+        self.data.state = State::InitializationMode;
+        Ok(fmi2OK)
+    }
+
+    /// fmi2ExitInitializationMode: builds the ride (checks every parameter together).
+    pub fn exit_initialization(&mut self) -> CallResult {
+        self.simulator()?;
+        self.data.state = State::StepComplete;
+        Ok(fmi2OK)
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> CallResult {
+        self.data.state = State::Terminated;
+        Ok(fmi2OK)
+    }
+
+    /// fmi2Reset: as if just instantiated (the logger and its switches are kept).
+    pub fn reset(&mut self) -> CallResult {
+        self.data = Snapshot::fresh();
+        self.outputs = None;
+        Ok(fmi2OK)
+    }
+
+    /// Marks the instance unusable after an internal fault.
+    pub fn poison(&mut self) {
+        self.data.state = State::Error;
+        self.outputs = None;
+    }
+
+    /// The ride, built from the current parameters and inputs if needed.
+    fn simulator(&mut self) -> Result<&mut Simulator, Failure> {
+        if self.data.sim.is_none() {
+            let d = &self.data;
+            let sim = Simulator::new(&d.params, d.inputs, d.start_time)
+                .map_err(|e| Failure::error(format!("cannot initialise the model: {e}")))?;
+            self.data.sim = Some(sim);
+        }
+        Ok(self.data.sim.as_mut().expect("built above"))
+    }
+
+    fn outputs(&mut self) -> Result<Outputs, Failure> {
+        if let Some(o) = self.outputs {
+            return Ok(o);
+        }
+        let o = Outputs::of(self.simulator()?);
+        self.outputs = Some(o);
+        Ok(o)
+    }
+
+    /// Reads one variable.
+    pub fn get(&mut self, kind: Kind, vr: u32) -> Result<Value, Failure> {
+        let var = find(kind, vr).ok_or_else(|| unknown(kind, vr))?;
+        Ok(match var.access {
+            Access::Parameter { get, .. } => get(&self.data.params),
+            Access::Calculated(get) => get(&self.data.params),
+            Access::Input { get, .. } => Value::Real(get(&self.data.inputs)),
+            Access::Output(get) => get(&self.outputs()?),
+        })
+    }
+
+    /// Writes one variable; a rejected value leaves everything as it was.
+    pub fn set(&mut self, kind: Kind, vr: u32, value: Value) -> CallResult {
+        let var = find(kind, vr).ok_or_else(|| unknown(kind, vr))?;
+        let state = self.data.state;
+        match var.access {
+            Access::Parameter { set, .. } => {
+                if !matches!(state, State::Instantiated | State::InitializationMode) {
+                    return Err(Failure::error(format!(
+                        "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode",
+                        var.name
+                    )));
+                }
+                var.check(value).map_err(Failure::discard)?;
+                set(&mut self.data.params, value);
+                self.data.sim = None;
+            }
+            Access::Input { set, .. } => {
+                let Value::Real(x) = value else {
+                    unreachable!("inputs are Real")
+                };
+                var.check(value).map_err(Failure::discard)?;
+                let mut inputs = self.data.inputs;
+                set(&mut inputs, x);
+                // A new value without a derivative is held over the next step.
+                if var.name == "road_height" {
+                    inputs.road_height_rate = 0.0;
+                } else {
+                    inputs.speed_rate = 0.0;
+                }
+                self.apply_inputs(inputs)?;
+            }
+            Access::Calculated(_) | Access::Output(_) => {
+                return Err(Failure::error(format!(
+                    "{} is a {} and cannot be set",
+                    var.name,
+                    var.causality()
+                )))
+            }
+        }
+        self.outputs = None;
+        Ok(fmi2OK)
+    }
+
+    /// fmi2SetRealInputDerivatives for one input (first order only).
+    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> CallResult {
+        let var = find(Kind::Real, vr).ok_or_else(|| unknown(Kind::Real, vr))?;
+        if !matches!(var.access, Access::Input { .. }) {
+            return Err(Failure::error(format!("{} is not an input", var.name)));
+        }
+        if order != 1 {
+            return Err(Failure::error(format!(
+                "derivative order {order} of {} is not supported (only 1)",
+                var.name
+            )));
+        }
+        if !value.is_finite() {
+            return Err(Failure::discard(format!(
+                "derivative of {} = {value} is not finite",
+                var.name
+            )));
+        }
+        let mut inputs = self.data.inputs;
+        if var.name == "road_height" {
+            inputs.road_height_rate = value;
+        } else {
+            inputs.speed_rate = value;
+        }
+        self.apply_inputs(inputs)?;
+        self.outputs = None;
+        Ok(fmi2OK)
+    }
+
+    fn apply_inputs(&mut self, inputs: Inputs) -> Result<(), Failure> {
+        match self.data.state {
+            // Before the first step the inputs define the initial equilibrium: rebuild lazily.
+            State::Instantiated | State::InitializationMode => {
+                crate::model::simulator::check_inputs(&inputs).map_err(Failure::discard)?;
+                self.data.sim = None;
+            }
+            _ => {
+                if let Some(sim) = self.data.sim.as_mut() {
+                    sim.set_inputs(inputs).map_err(Failure::discard)?;
+                }
+            }
+        }
+        self.data.inputs = inputs;
+        Ok(())
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, current: f64, step: f64) -> CallResult {
+        if !(step.is_finite() && step >= 0.0) {
+            return Err(Failure::error(format!(
+                "communication step size {step} must be finite and >= 0"
+            )));
+        }
+        let stop = self.data.stop_time;
+        let sim = self.simulator()?;
+        let now = sim.time();
+        let tolerance = TIME_TOLERANCE * now.abs().max(1.0);
+        if !current.is_finite() || (current - now).abs() > tolerance {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint {current} does not match the instance's time {now}"
+            )));
+        }
+        if let Some(stop) = stop {
+            if now + step > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return Err(Failure::error(format!(
+                    "a step of {step} s from t = {now} s would pass the stop time {stop} s set in fmi2SetupExperiment"
+                )));
+            }
+        }
+        sim.advance(step).map_err(Failure::error)?;
+        self.outputs = None;
+        Ok(fmi2OK)
+    }
+
+    /// Time of the last completed step.
+    pub fn time(&self) -> f64 {
+        self.data
+            .sim
+            .as_ref()
+            .map_or(self.data.start_time, |s| s.time())
+    }
+
+    /// fmi2GetFMUstate.
+    pub fn snapshot(&self) -> Snapshot {
+        self.data.clone()
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn restore(&mut self, s: &Snapshot) {
+        self.data = s.clone();
+        self.outputs = None;
+    }
+}
+
+fn unknown(kind: Kind, vr: u32) -> Failure {
+    Failure::error(format!("no {kind:?} variable has value reference {vr}"))
+}

@@ -1,0 +1,426 @@
+//! The one table of FMI variables: it drives modelDescription.xml, get/set by value
+//! reference and the documentation page.
+
+use crate::model::iso2631::HealthEquation;
+use crate::model::road::AmplitudeConvention;
+use crate::model::{Inputs, Outputs, Params};
+
+/// A typed variable value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    /// fmi2Real.
+    Real(f64),
+    /// fmi2Integer.
+    Integer(i32),
+    /// fmi2Boolean.
+    Boolean(bool),
+}
+
+/// FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Real.
+    Real,
+    /// Integer.
+    Integer,
+    /// Boolean.
+    Boolean,
+}
+
+/// How a variable is read or written, which fixes its causality.
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// A fixed parameter, set before initialisation.
+    Parameter {
+        /// Reads the value.
+        get: fn(&Params) -> Value,
+        /// Writes a value that passed the range check.
+        set: fn(&mut Params, Value),
+    },
+    /// A parameter computed from the others.
+    Calculated(fn(&Params) -> Value),
+    /// A continuous input.
+    Input {
+        /// Reads the value.
+        get: fn(&Inputs) -> f64,
+        /// Writes the value.
+        set: fn(&mut Inputs, f64),
+    },
+    /// An output.
+    Output(fn(&Outputs) -> Value),
+}
+
+/// Allowed values of a variable, checked on every set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Range {
+    /// Any finite value.
+    Any,
+    /// `>= 0`.
+    NonNegative,
+    /// `> 0`.
+    Positive,
+    /// `lo <= value <= hi`.
+    Between(f64, f64),
+}
+
+/// One row of the table.
+#[derive(Clone, Copy)]
+pub struct Variable {
+    /// Structured FMI name.
+    pub name: &'static str,
+    /// Value reference (stable across versions).
+    pub vr: u32,
+    /// Base type.
+    pub kind: Kind,
+    /// Read/write access, which fixes the causality.
+    pub access: Access,
+    /// Unit (declared in UnitDefinitions), if any.
+    pub unit: Option<&'static str>,
+    /// Display unit, if any.
+    pub display_unit: Option<&'static str>,
+    /// Allowed values.
+    pub range: Range,
+    /// One-line description.
+    pub description: &'static str,
+}
+
+impl Variable {
+    /// FMI causality attribute.
+    pub fn causality(&self) -> &'static str {
+        match self.access {
+            Access::Parameter { .. } => "parameter",
+            Access::Calculated(_) => "calculatedParameter",
+            Access::Input { .. } => "input",
+            Access::Output(_) => "output",
+        }
+    }
+    /// FMI variability attribute.
+    pub fn variability(&self) -> &'static str {
+        match (self.access, self.kind) {
+            (Access::Parameter { .. } | Access::Calculated(_), _) => "fixed",
+            (_, Kind::Real) => "continuous",
+            _ => "discrete",
+        }
+    }
+    /// FMI initial attribute (None where the standard forbids it, i.e. inputs).
+    pub fn initial(&self) -> Option<&'static str> {
+        match self.access {
+            Access::Parameter { .. } => Some("exact"),
+            Access::Calculated(_) | Access::Output(_) => Some("calculated"),
+            Access::Input { .. } => None,
+        }
+    }
+    /// Start value: parameters and inputs only (calculated variables have none).
+    pub fn start(&self) -> Option<Value> {
+        let (params, inputs) = (Params::default(), default_inputs());
+        match self.access {
+            Access::Parameter { get, .. } => Some(get(&params)),
+            Access::Input { get, .. } => Some(Value::Real(get(&inputs))),
+            _ => None,
+        }
+    }
+    /// Checks a value against the variable's type and range.
+    pub fn check(&self, value: Value) -> Result<(), String> {
+        let x = match value {
+            Value::Real(x) => x,
+            Value::Integer(i) => i as f64,
+            Value::Boolean(_) => return Ok(()),
+        };
+        let ok = x.is_finite()
+            && match self.range {
+                Range::Any => true,
+                Range::NonNegative => x >= 0.0,
+                Range::Positive => x > 0.0,
+                Range::Between(lo, hi) => (lo..=hi).contains(&x),
+            };
+        if ok {
+            return Ok(());
+        }
+        let wanted = match self.range {
+            Range::Any => "a finite number".to_string(),
+            Range::NonNegative => "a finite number >= 0".to_string(),
+            Range::Positive => "a finite number > 0".to_string(),
+            Range::Between(lo, hi) => format!("between {lo} and {hi}"),
+        };
+        Err(format!("{} = {x} rejected: must be {wanted}", self.name))
+    }
+}
+
+/// Inputs at instantiation: flat external road, 20 km/h.
+pub fn default_inputs() -> Inputs {
+    Inputs {
+        speed: 20.0 / 3.6,
+        ..Inputs::default()
+    }
+}
+
+fn real(v: Value) -> f64 {
+    match v {
+        Value::Real(x) => x,
+        Value::Integer(i) => i as f64,
+        Value::Boolean(b) => b as i32 as f64,
+    }
+}
+fn int(v: Value) -> i32 {
+    match v {
+        Value::Integer(i) => i,
+        Value::Real(x) => x as i32,
+        Value::Boolean(b) => b as i32,
+    }
+}
+fn boolean(v: Value) -> bool {
+    matches!(v, Value::Boolean(true))
+}
+
+macro_rules! param_real {
+    ($name:literal, $vr:literal, $unit:expr, $disp:expr, $range:expr, $field:ident $(. $sub:ident)*, $desc:literal) => {
+        Variable {
+            name: $name,
+            vr: $vr,
+            kind: Kind::Real,
+            access: Access::Parameter {
+                get: |p| Value::Real(p.$field$(.$sub)*),
+                set: |p, v| p.$field$(.$sub)* = real(v),
+            },
+            unit: $unit,
+            display_unit: $disp,
+            range: $range,
+            description: $desc,
+        }
+    };
+}
+
+macro_rules! output {
+    ($name:literal, $vr:literal, $kind:ident, $unit:expr, |$o:ident| $get:expr, $desc:literal) => {
+        Variable {
+            name: $name,
+            vr: $vr,
+            kind: Kind::$kind,
+            access: Access::Output(|$o| Value::$kind($get)),
+            unit: $unit,
+            display_unit: None,
+            range: Range::Any,
+            description: $desc,
+        }
+    };
+}
+
+const M: Option<&str> = Some("m");
+const MS2: Option<&str> = Some("m/s2");
+const N: Option<&str> = Some("N");
+const NONE: Option<&str> = None;
+
+/// Every variable, in modelDescription order (inputs, parameters, calculated parameters,
+/// outputs).
+pub static VARIABLES: &[Variable] = &[
+    Variable {
+        name: "road_height",
+        vr: 1,
+        kind: Kind::Real,
+        access: Access::Input {
+            get: |i| i.road_height,
+            set: |i, v| i.road_height = v,
+        },
+        unit: M,
+        display_unit: None,
+        range: Range::Any,
+        description: "External road elevation under the front wheel, added to the built-in road",
+    },
+    Variable {
+        name: "speed",
+        vr: 2,
+        kind: Kind::Real,
+        access: Access::Input {
+            get: |i| i.speed,
+            set: |i, v| i.speed = v,
+        },
+        unit: Some("m/s"),
+        display_unit: Some("km/h"),
+        range: Range::NonNegative,
+        description: "Forward speed",
+    },
+    param_real!("frame.mass", 100, Some("kg"), NONE, Range::Positive, frame_mass, "Scooter frame mass"),
+    param_real!("rider.mass", 101, Some("kg"), NONE, Range::Positive, rider_mass, "Standing rider mass (rigid with the frame)"),
+    param_real!("tire.mass", 102, Some("kg"), NONE, Range::Positive, tire_mass, "Mass of each wheel (point mass)"),
+    param_real!("geometry.wheelbase", 103, M, NONE, Range::Positive, wheelbase, "Distance between the wheel centres"),
+    param_real!("body.x_cg", 104, M, NONE, Range::Any, x_cg, "Longitudinal position of the main body's centre of gravity (x forward, origin midway between the wheels)"),
+    param_real!("body.z_cg", 105, M, NONE, Range::Any, z_cg, "Height of the main body's centre of gravity"),
+    param_real!("body.I_pitch", 106, Some("kg.m2"), NONE, Range::Positive, i_pitch, "Pitch inertia of frame + rider about their common centre of gravity (project estimate)"),
+    param_real!("fork.alpha0", 107, Some("rad"), Some("deg"), Range::Between(-1.5, 1.5), alpha0, "Steering column angle from vertical (project estimate)"),
+    param_real!("tire.k", 108, Some("N/m"), NONE, Range::Positive, tire_k, "Tyre-road contact stiffness"),
+    param_real!("tire.d", 109, Some("N.s/m"), NONE, Range::NonNegative, tire_d, "Tyre-road contact damping"),
+    Variable {
+        name: "tire.liftoff",
+        vr: 110,
+        kind: Kind::Boolean,
+        access: Access::Parameter {
+            get: |p| Value::Boolean(p.tire_liftoff),
+            set: |p, v| p.tire_liftoff = boolean(v),
+        },
+        unit: None,
+        display_unit: None,
+        range: Range::Any,
+        description: "Tyres may leave the road (force max(0, F_c)); false = the paper's linear model",
+    },
+    param_real!("suspension.k", 111, Some("N/m"), NONE, Range::NonNegative, suspension_k, "Front suspension stiffness"),
+    param_real!("suspension.zeta", 112, Some("1"), NONE, Range::NonNegative, suspension_zeta, "Front suspension damping ratio (paper eq. 11)"),
+    param_real!("feet.x", 113, M, NONE, Range::Any, feet.x, "Feet point, longitudinal position (deck top)"),
+    param_real!("feet.z", 114, M, NONE, Range::Any, feet.z, "Feet point, height (deck top)"),
+    param_real!("seat.x", 115, M, NONE, Range::Any, seat.x, "Seat point, longitudinal position"),
+    param_real!("seat.z", 116, M, NONE, Range::Any, seat.z, "Seat point, height"),
+    param_real!("hands.x", 117, M, NONE, Range::Any, hands.x, "Handlebar point, longitudinal position"),
+    param_real!("hands.z", 118, M, NONE, Range::Any, hands.z, "Handlebar point, height"),
+    param_real!("g", 119, MS2, NONE, Range::NonNegative, g, "Gravitational acceleration"),
+    param_real!("road.phi0", 120, Some("m3"), NONE, Range::NonNegative, road.phi0, "ISO 8608 road PSD Phi(Omega0) at Omega0 = 1 rad/m (AB 2e-6, BC 8e-6, CD 32e-6, DE 128e-6, EF 512e-6); 0 = flat built-in road"),
+    Variable {
+        name: "road.seed",
+        vr: 121,
+        kind: Kind::Integer,
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.road.seed as i32),
+            set: |p, v| p.road.seed = int(v) as u64,
+        },
+        unit: None,
+        display_unit: None,
+        range: Range::NonNegative,
+        description: "Seed of the road phases (ChaCha20): the same seed gives the same road everywhere",
+    },
+    Variable {
+        name: "road.amplitude",
+        vr: 122,
+        kind: Kind::Integer,
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.road.amplitude as i32),
+            set: |p, v| {
+                p.road.amplitude = AmplitudeConvention::from_code(int(v)).unwrap_or(p.road.amplitude)
+            },
+        },
+        unit: None,
+        display_unit: None,
+        range: Range::Between(1.0, 2.0),
+        description: "Amplitude convention: 1 = iso A_i = sqrt(2 Phi dOmega); 2 = paper eq. 18 A_i = sqrt(Phi dOmega/pi)",
+    },
+    param_real!("road.length", 123, M, NONE, Range::Positive, road.length, "Road period: harmonics on the grid dOmega = 2 pi/length"),
+    param_real!("road.omega_min", 124, Some("rad/m"), NONE, Range::Positive, road.omega_min, "Lowest angular spatial frequency of the road"),
+    param_real!("road.omega_max", 125, Some("rad/m"), NONE, Range::Positive, road.omega_max, "Highest angular spatial frequency of the road"),
+    param_real!("road.waviness", 126, Some("1"), NONE, Range::Any, road.waviness, "ISO 8608 waviness w in Phi = phi0 (Omega/Omega0)^-w"),
+    param_real!("health.exposure", 127, Some("s"), NONE, Range::NonNegative, health_exposure, "Exposure duration for the health zone; 0 = the elapsed ride time"),
+    param_real!("health.lower_8h", 128, MS2, NONE, Range::Positive, health.lower_8h, "Lower bound of the ISO 2631-1 Annex B caution zone for 8 h"),
+    param_real!("health.upper_8h", 129, MS2, NONE, Range::Positive, health.upper_8h, "Upper bound of the ISO 2631-1 Annex B caution zone for 8 h"),
+    Variable {
+        name: "health.equation",
+        vr: 130,
+        kind: Kind::Integer,
+        access: Access::Parameter {
+            get: |p| Value::Integer(p.health.equation.code()),
+            set: |p, v| p.health.equation = HealthEquation::from_code(int(v)).unwrap_or(p.health.equation),
+        },
+        unit: None,
+        display_unit: None,
+        range: Range::Between(1.0, 2.0),
+        description: "Caution zone scaling with exposure: 1 = eq. B.1 (T^-1/2), 2 = eq. B.2 (T^-1/4)",
+    },
+    param_real!("solver.step", 131, Some("s"), NONE, Range::Between(1e-5, 0.01), step, "Fixed internal time step, aligned to absolute time; must divide 1 s"),
+    Variable {
+        name: "suspension.d",
+        vr: 300,
+        kind: Kind::Real,
+        access: Access::Calculated(|p| Value::Real(p.suspension_d())),
+        unit: Some("N.s/m"),
+        display_unit: None,
+        range: Range::Any,
+        description: "Front suspension damping 2 zeta sqrt(k M/2) (paper eq. 11)",
+    },
+    Variable {
+        name: "body.mass",
+        vr: 301,
+        kind: Kind::Real,
+        access: Access::Calculated(|p| Value::Real(p.body_mass())),
+        unit: Some("kg"),
+        display_unit: None,
+        range: Range::Any,
+        description: "Main body mass, frame + rider",
+    },
+    output!("feet.a_z", 500, Real, MS2, |o| o.feet_a_z, "Vertical acceleration at the feet (unweighted)"),
+    output!("feet.a_x", 501, Real, MS2, |o| o.feet_a_x, "Longitudinal acceleration at the feet (unweighted)"),
+    output!("seat.a_z", 502, Real, MS2, |o| o.seat_a_z, "Vertical acceleration at the seat (unweighted)"),
+    output!("seat.a_x", 503, Real, MS2, |o| o.seat_a_x, "Longitudinal acceleration at the seat (unweighted)"),
+    output!("hands.a_z", 504, Real, MS2, |o| o.hands_a_z, "Vertical acceleration at the handlebar (unweighted)"),
+    output!("hands.a_x", 505, Real, MS2, |o| o.hands_a_x, "Longitudinal acceleration at the handlebar (unweighted)"),
+    output!("feet.awz", 510, Real, MS2, |o| o.feet.awz, "Wk-weighted vertical acceleration at the feet"),
+    output!("feet.awx", 511, Real, MS2, |o| o.feet.awx, "Wd-weighted longitudinal acceleration at the feet"),
+    output!("feet.awz_rms", 512, Real, MS2, |o| o.feet.awz_rms, "r.m.s. of feet.awz since the start"),
+    output!("feet.awx_rms", 513, Real, MS2, |o| o.feet.awx_rms, "r.m.s. of feet.awx since the start"),
+    output!("feet.a_v", 514, Real, MS2, |o| o.feet.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the feet"),
+    output!("feet.vdv_z", 515, Real, Some("m/s1.75"), |o| o.feet.vdv_z, "Vibration dose value of feet.awz"),
+    output!("feet.vdv_x", 516, Real, Some("m/s1.75"), |o| o.feet.vdv_x, "Vibration dose value of feet.awx"),
+    output!("feet.mtvv_z", 517, Real, MS2, |o| o.feet.mtvv_z, "Maximum 1 s running r.m.s. of feet.awz"),
+    output!("feet.mtvv_x", 518, Real, MS2, |o| o.feet.mtvv_x, "Maximum 1 s running r.m.s. of feet.awx"),
+    output!("feet.crest_z", 519, Real, Some("1"), |o| o.feet.crest_z, "Crest factor of feet.awz"),
+    output!("feet.crest_x", 520, Real, Some("1"), |o| o.feet.crest_x, "Crest factor of feet.awx"),
+    output!("seat.awz", 530, Real, MS2, |o| o.seat.awz, "Wk-weighted vertical acceleration at the seat"),
+    output!("seat.awx", 531, Real, MS2, |o| o.seat.awx, "Wd-weighted longitudinal acceleration at the seat"),
+    output!("seat.awz_rms", 532, Real, MS2, |o| o.seat.awz_rms, "r.m.s. of seat.awz since the start"),
+    output!("seat.awx_rms", 533, Real, MS2, |o| o.seat.awx_rms, "r.m.s. of seat.awx since the start"),
+    output!("seat.a_v", 534, Real, MS2, |o| o.seat.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the seat"),
+    output!("seat.vdv_z", 535, Real, Some("m/s1.75"), |o| o.seat.vdv_z, "Vibration dose value of seat.awz"),
+    output!("seat.vdv_x", 536, Real, Some("m/s1.75"), |o| o.seat.vdv_x, "Vibration dose value of seat.awx"),
+    output!("seat.mtvv_z", 537, Real, MS2, |o| o.seat.mtvv_z, "Maximum 1 s running r.m.s. of seat.awz"),
+    output!("seat.mtvv_x", 538, Real, MS2, |o| o.seat.mtvv_x, "Maximum 1 s running r.m.s. of seat.awx"),
+    output!("seat.crest_z", 539, Real, Some("1"), |o| o.seat.crest_z, "Crest factor of seat.awz"),
+    output!("seat.crest_x", 540, Real, Some("1"), |o| o.seat.crest_x, "Crest factor of seat.awx"),
+    output!("comfort.index", 550, Real, MS2, |o| o.comfort_index, "Comfort index = feet.a_v"),
+    output!("comfort.category", 551, Integer, NONE, |o| o.comfort_category, "ISO 2631-1 Annex C: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable (highest band reached)"),
+    output!("health.index", 552, Real, MS2, |o| o.health_index, "Health index max(feet.awz_rms, 1.4 feet.awx_rms) (applied at the feet of a standing rider)"),
+    output!("health.zone", 553, Integer, NONE, |o| o.health_zone, "ISO 2631-1 Annex B caution zone: 0 below, 1 inside, 2 above"),
+    output!("health.lower", 554, Real, MS2, |o| o.health_lower, "Lower bound of the caution zone for the exposure"),
+    output!("health.upper", 555, Real, MS2, |o| o.health_upper, "Upper bound of the caution zone for the exposure"),
+    output!("body.z", 560, Real, M, |o| o.body_z, "Main body vertical displacement from static equilibrium"),
+    output!("body.pitch", 561, Real, Some("rad"), |o| o.body_pitch, "Main body pitch, nose up"),
+    output!("body.vz", 562, Real, Some("m/s"), |o| o.body_vz, "Main body vertical velocity"),
+    output!("body.pitch_rate", 563, Real, Some("rad/s"), |o| o.body_pitch_rate, "Main body pitch rate"),
+    output!("wheel_front.z", 564, Real, M, |o| o.wheel_front_z, "Front wheel vertical displacement from static equilibrium"),
+    output!("wheel_front.vz", 565, Real, Some("m/s"), |o| o.wheel_front_vz, "Front wheel vertical velocity"),
+    output!("tire.front_force", 566, Real, N, |o| o.tire_front_force, "Front tyre contact force, compression positive"),
+    output!("tire.rear_force", 567, Real, N, |o| o.tire_rear_force, "Rear tyre contact force, compression positive"),
+    output!("tire.front_contact", 568, Boolean, NONE, |o| o.tire_front_contact, "Front tyre on the road (linear contact force > 0)"),
+    output!("tire.rear_contact", 569, Boolean, NONE, |o| o.tire_rear_contact, "Rear tyre on the road (linear contact force > 0)"),
+    output!("suspension.force", 570, Real, N, |o| o.suspension_force, "Front suspension force (vertical component), tension positive"),
+    output!("fork.horizontal_force", 571, Real, N, |o| o.fork_horizontal_force, "Horizontal fork force F_s tan(alpha0) (paper eq. 8)"),
+    output!("distance", 572, Real, M, |o| o.distance, "Distance travelled"),
+    output!("road.front", 573, Real, M, |o| o.road_front, "Road height under the front wheel (built-in + external)"),
+    output!("road.rear", 574, Real, M, |o| o.road_rear, "Road height under the rear wheel (the front wheel's road one wheelbase later)"),
+];
+
+/// The variable with a value reference and base type.
+pub fn find(kind: Kind, vr: u32) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.vr == vr && v.kind == kind)
+}
+
+/// A unit of the table: name, SI exponents (kg, m, s, rad) where they are integers, display
+/// units (name, factor).
+pub type Unit = (
+    &'static str,
+    Option<[i32; 4]>,
+    &'static [(&'static str, f64)],
+);
+
+/// Units used by the table.
+pub static UNITS: &[Unit] = &[
+    ("1", Some([0, 0, 0, 0]), &[]),
+    ("kg", Some([1, 0, 0, 0]), &[]),
+    ("kg.m2", Some([1, 2, 0, 0]), &[]),
+    ("m", Some([0, 1, 0, 0]), &[]),
+    ("m3", Some([0, 3, 0, 0]), &[]),
+    ("m/s", Some([0, 1, -1, 0]), &[("km/h", 3.6)]),
+    ("m/s2", Some([0, 1, -2, 0]), &[]),
+    // VDV: s^-1.75 has no integer SI exponents.
+    ("m/s1.75", None, &[]),
+    ("N", Some([1, 1, -2, 0]), &[]),
+    ("N/m", Some([1, 0, -2, 0]), &[]),
+    ("N.s/m", Some([1, 0, -1, 0]), &[]),
+    ("rad", Some([0, 0, 0, 1]), &[("deg", 57.295_779_513_082_32)]),
+    ("rad/m", Some([0, -1, 0, 1]), &[]),
+    ("rad/s", Some([0, 0, -1, 1]), &[]),
+    ("s", Some([0, 0, 1, 0]), &[]),
+];
