@@ -58,8 +58,14 @@ fn ten_seconds_at_default_speed() {
             "distance {d} at t = {t}, expected {}",
             speed * t
         );
+        // At t = 0 (no exposure yet) the health caution-zone bounds sqrt(8 h / T) are
+        // legitimately infinite; NaN is never acceptable.
         for (var, value) in ride.outputs.iter().zip(&row[1..]) {
-            assert!(value.is_finite(), "{} = {value} at t = {t}", var.name);
+            assert!(
+                value.is_finite() || (t == 0.0 && value.is_infinite()),
+                "{} = {value} at t = {t}",
+                var.name
+            );
         }
     }
     let az = col("feet.a_z");

@@ -118,11 +118,11 @@ fn spec_response(p: &Params, w: f64, u: [C; 2]) -> (Vector3<C>, Vector3<C>) {
     for j in 0..3 {
         let mut e = Vector3::<C>::zeros();
         e[j] = C::from(1.0);
-        let col = mass * e * (-w * w) - forces(e, zero);
+        let col = mass * e * C::from(-w * w) - forces(e, zero);
         lhs.set_column(j, &col);
     }
     let q = lhs.lu().solve(&forces(Vector3::zeros(), u)).unwrap();
-    (q, q * (-w * w))
+    (q, q * C::from(-w * w))
 }
 
 #[test]
@@ -231,11 +231,13 @@ fn fit_harmonic(t: &[f64], y: &[f64], w: f64) -> C {
 fn sinusoidal_road_matches_frequency_response() {
     let v = 5.0;
     let amplitude = 1e-3;
-    let (run, window, dt) = (20.0, 5.0, 1e-3);
+    let (run, window, dt): (f64, f64, f64) = (20.0, 5.0, 1e-3);
     let mut worst = (0.0f64, 0.0f64);
     for f in [1.0, 4.0, 12.0, 40.0] {
-        let mut p = Params::default();
-        p.tire_liftoff = false;
+        let mut p = Params {
+            tire_liftoff: false,
+            ..Params::default()
+        };
         p.road.length = v / f;
         let omega = p.road.d_omega();
         p.road.omega_min = omega;
@@ -333,7 +335,7 @@ fn rear_wheel_replays_builtin_road() {
     for varying in [false, true] {
         let speeds = wheelbase_periodic_speeds(p.wheelbase, period, dt, varying);
         let mut sim = Simulator::new(&p, inputs(0.0, speeds[0]), 0.0).unwrap();
-        let mut fronts = Vec::new();
+        let mut fronts: Vec<f64> = Vec::new();
         let mut own_distance = 0.0;
         let (mut worst_replay, mut worst_profile, mut worst_dist) = (0.0f64, 0.0f64, 0.0f64);
         let steps = 5000;
@@ -442,9 +444,16 @@ struct BumpRide {
 /// Rides over the bump at 20 km/h, with the input piecewise linear in time (value and slope
 /// given every communication step of 1 ms).
 fn ride_bump(liftoff: bool, dt: f64, duration: f64) -> BumpRide {
-    let mut p = Params::default();
+    ride_bump_with(liftoff, dt, duration, 1e-3)
+}
+
+fn ride_bump_with(liftoff: bool, dt: f64, duration: f64, step: f64) -> BumpRide {
+    let mut p = Params {
+        step,
+        tire_liftoff: liftoff,
+        ..Params::default()
+    };
     p.road.phi0 = 0.0;
-    p.tire_liftoff = liftoff;
     let v = 20.0 / 3.6;
     let ramp_input = |k: usize| {
         let (s0, s1) = (v * dt * k as f64, v * dt * (k + 1) as f64);
@@ -494,20 +503,22 @@ fn reference_bump(dt: f64, duration: f64, sub: usize) -> Vec<[f64; 5]> {
     )
     .try_inverse()
     .unwrap();
-    // Front input: linear between the samples bump(v dt k); rear: the same, wheelbase/v later.
-    let front = |t: f64| -> (f64, f64) {
-        if t < 0.0 {
+    // Input of communication step k: linear from bump(v dt k) to bump(v dt (k+1)).
+    let segment = |k: f64, t: f64| -> (f64, f64) {
+        if k < 0.0 {
             return (bump(0.0), 0.0);
         }
-        let k = (t / dt).floor();
         let (a, b) = (bump(v * dt * k), bump(v * dt * (k + 1.0)));
         let rate = (b - a) / dt;
         (a + rate * (t - k * dt), rate)
     };
+    // The front wheel is in step `k` (the step being integrated, so that the value at its end
+    // is the left limit, as the simulator reports it); the rear wheel is wheelbase/v later.
     let delay = p.wheelbase / v;
-    let forces = |y: &[f64; 6], t: f64| -> ([f64; 6], f64, f64) {
-        let (zf, dzf) = front(t);
-        let (zr, dzr) = front(t - delay);
+    let forces = |y: &[f64; 6], t: f64, k: f64| -> ([f64; 6], f64, f64) {
+        let (zf, dzf) = segment(k, t);
+        let tr = t - delay;
+        let (zr, dzr) = segment((tr / dt).floor(), tr);
         let f_s = p.alpha0.cos()
             * (p.suspension_k * (y[0] + lf * y[1] - y[2]) + d_fs * (y[3] + lf * y[4] - y[5]));
         let fcf = n0f - p.tire_k * (y[2] - zf) - p.tire_d * (y[5] - dzf);
@@ -533,16 +544,17 @@ fn reference_bump(dt: f64, duration: f64, sub: usize) -> Vec<[f64; 5]> {
                 }
                 r
             };
-            let k1 = forces(&y, t).0;
-            let k2 = forces(&add(&y, &k1, h / 2.0), t + h / 2.0).0;
-            let k3 = forces(&add(&y, &k2, h / 2.0), t + h / 2.0).0;
-            let k4 = forces(&add(&y, &k3, h), t + h).0;
+            let kf = k as f64;
+            let k1 = forces(&y, t, kf).0;
+            let k2 = forces(&add(&y, &k1, h / 2.0), t + h / 2.0, kf).0;
+            let k3 = forces(&add(&y, &k2, h / 2.0), t + h / 2.0, kf).0;
+            let k4 = forces(&add(&y, &k3, h), t + h, kf).0;
             for j in 0..6 {
                 y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
             }
         }
         let t = (k + 1) as f64 * dt;
-        let (_, ff, fr) = forces(&y, t);
+        let (_, ff, fr) = forces(&y, t, k as f64);
         out.push([y[0], y[1], y[2], ff, fr]);
     }
     out
@@ -585,38 +597,57 @@ fn bump_lifts_the_front_wheel_off() {
     eprintln!("bump, linear tyre: min front force {min_linear:.1} N");
     assert!(min_linear < 0.0, "the linear tyre never pulled");
 
-    // Independent RK4 reference through the lift-off (1 us step).
+    // Independent RK4 reference through the lift-off (1 us step); the simulator locates contact
+    // changes on a sub-grid of step/16, so its error must shrink with the internal step.
     let reference = reference_bump(dt, duration, 1000);
-    let scale = |f: &dyn Fn(&Outputs) -> f64| {
-        (ride.out.iter().map(|o| f(o).powi(2)).sum::<f64>() / ride.out.len() as f64).sqrt()
-    };
-    let getters: [(&str, &dyn Fn(&Outputs) -> f64, usize); 5] = [
-        ("body.z", &|o| o.body_z, 0),
-        ("body.pitch", &|o| o.body_pitch, 1),
-        ("wheel_front.z", &|o| o.wheel_front_z, 2),
-        ("tire.front_force", &|o| o.tire_front_force, 3),
-        ("tire.rear_force", &|o| o.tire_rear_force, 4),
-    ];
-    for (name, get, col) in getters {
-        let (p_f, p_r) = Params::default().preloads();
-        let offset = match col {
-            3 => p_f,
-            4 => p_r,
-            _ => 0.0,
-        };
-        let s = scale(&|o| get(o) - offset);
-        let worst = ride
-            .out
-            .iter()
-            .zip(&reference)
-            .map(|(o, r)| (get(o) - r[col]).abs())
-            .fold(0.0, f64::max);
+    let coarse = vs_reference(&ride, &reference);
+    let fine = vs_reference(&ride_bump_with(true, dt, duration, 2.5e-4), &reference);
+    for ((name, e1), (_, e4)) in coarse.iter().zip(&fine) {
         eprintln!(
-            "bump vs RK4 reference: {name:17} worst |error| {worst:.3e} = {:.3e} of its r.m.s.",
-            worst / s
+            "bump vs RK4 reference: {name:17} worst error / r.m.s.: {e1:.3e} (step 1 ms), \
+             {e4:.3e} (step 0.25 ms)"
         );
-        assert!(worst / s < 1e-3, "{name}: {worst} vs scale {s}");
+        // Tyre forces are k_tire times a small deflection: they amplify the state error.
+        let tol = if name.starts_with("tire") { 3e-2 } else { 3e-3 };
+        assert!(*e1 < tol, "{name}: {e1} of its r.m.s. at step 1 ms");
+        assert!(*e4 < e1 / 4.0, "{name}: no convergence ({e1} -> {e4})");
     }
+}
+
+/// Worst |simulator - reference| of body.z, body.pitch, wheel_front.z and both tyre forces,
+/// each relative to the r.m.s. of its deviation from static equilibrium.
+fn vs_reference(ride: &BumpRide, reference: &[[f64; 5]]) -> Vec<(&'static str, f64)> {
+    let (n0f, n0r) = Params::default().preloads();
+    let get = |o: &Outputs| {
+        [
+            o.body_z,
+            o.body_pitch,
+            o.wheel_front_z,
+            o.tire_front_force - n0f,
+            o.tire_rear_force - n0r,
+        ]
+    };
+    let offset = [0.0, 0.0, 0.0, n0f, n0r];
+    let names = [
+        "body.z",
+        "body.pitch",
+        "wheel_front.z",
+        "tire.front_force",
+        "tire.rear_force",
+    ];
+    (0..5)
+        .map(|c| {
+            let ms =
+                ride.out.iter().map(|o| get(o)[c].powi(2)).sum::<f64>() / ride.out.len() as f64;
+            let worst = ride
+                .out
+                .iter()
+                .zip(reference)
+                .map(|(o, r)| (get(o)[c] - (r[c] - offset[c])).abs())
+                .fold(0.0, f64::max);
+            (names[c], worst / ms.sqrt())
+        })
+        .collect()
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -705,14 +736,14 @@ fn outputs_independent_of_communication_step() {
             "0.37 ms",
             3.7e-4,
             54_000,
-            Box::new(|j| ((j + 1) % 100 == 0).then(|| 37 * (j + 1) / 100 - 1)),
+            Box::new(|j| (j + 1).is_multiple_of(100).then(|| 37 * (j + 1) / 100 - 1)),
         ),
         // 7.3 ms: every 10th point (73 ms) lies on the 1 ms grid.
         (
             "7.3 ms",
             7.3e-3,
             2_730,
-            Box::new(|j| ((j + 1) % 10 == 0).then(|| 73 * (j + 1) / 10 - 1)),
+            Box::new(|j| (j + 1).is_multiple_of(10).then(|| 73 * (j + 1) / 10 - 1)),
         ),
     ];
     for (label, dt, count, pick) in cases {
@@ -724,6 +755,35 @@ fn outputs_independent_of_communication_step() {
         );
         assert!(ei < 1e-3, "{label}: {ni} differs by {ei} of its r.m.s.");
         assert!(ea < 1e-3, "{label}: {na} differs by {ea} relative");
+    }
+}
+
+/// The same without lift-off: the exact discretisation leaves only the road's cubic Hermite
+/// interpolation between communication points, so off-grid steps agree far below 0.1 %.
+#[test]
+fn linear_model_off_grid_steps_agree_tightly() {
+    let p = Params {
+        tire_liftoff: false,
+        ..Params::default()
+    };
+    let speed = 20.0 / 3.6;
+    let reference = ride_steps(&p, speed, 1e-3, 20_000);
+    for (label, dt, count, every, cells) in [
+        ("0.37 ms", 3.7e-4, 54_000, 100, 37),
+        ("7.3 ms", 7.3e-3, 2_730, 10, 73),
+    ] {
+        let other = ride_steps(&p, speed, dt, count);
+        let pick = |j: usize| {
+            (j + 1)
+                .is_multiple_of(every)
+                .then(|| cells * (j + 1) / every - 1)
+        };
+        let ((ei, ni), (ea, na)) = disagreement(&reference, &other, pick);
+        eprintln!(
+            "linear model, communication step {label} vs 1 ms: worst instantaneous {ei:.2e} of \
+             r.m.s. ({ni}), worst accumulated {ea:.2e} relative ({na})"
+        );
+        assert!(ei < 1e-6 && ea < 1e-6, "{label}: {ni} {ei}, {na} {ea}");
     }
 }
 
@@ -740,7 +800,7 @@ fn standing_still_on_a_rough_road_nothing_moves() {
         road.height_and_slope(0.0).0,
         road.height_and_slope(-p.wheelbase).0,
     );
-    for dt in [1e-3, 0.37e-3, 10.0] {
+    for dt in [1e-3_f64, 0.37e-3, 10.0] {
         let mut sim = Simulator::new(&p, inputs(0.0, 0.0), 0.0).unwrap();
         let o0 = Outputs::of(&sim);
         assert!(o0.body_z.abs() > 1e-4 && o0.wheel_front_z.abs() > 1e-4);

@@ -295,7 +295,16 @@ fn interpolation_matches_direct_sum() {
         let road = RoadProfile::new(&params).unwrap();
         let l = params.length;
         let mut s = distances(3000, -3.0 * l, 5.0 * l, 42);
-        s.extend([0.0, -0.0, l, -l, 1e-300, -1e-300, 123_456.789, -98_765.4321]);
+        s.extend([
+            0.0,
+            -0.0,
+            l,
+            -l,
+            1e-300,
+            -1e-300,
+            123_456.789,
+            -98_765.432_1,
+        ]);
         let (ez, edz) = interpolation_error(&road, &s);
         eprintln!(
             "{name}: N = {} nodes (step {:.3e} m), max error / rms: height {ez:.2e}, slope {edz:.2e}",

@@ -2,11 +2,13 @@
 //!
 //! `package_fmu model-description <out.xml>`
 //! `package_fmu pack <escooter.so> <static dir> <out.fmu>`
+//! `package_fmu variables-markdown` (the README's variable list)
 
 use std::fs;
 use std::io::Write;
 use std::path::Path;
 
+use escooter::fmi2::documentation::{variables_html, variables_markdown};
 use escooter::fmi2::model_description::{model_description, MODEL_IDENTIFIER};
 use zip::write::SimpleFileOptions;
 
@@ -22,6 +24,12 @@ fn add_dir(
         let name = format!("{prefix}{}", e.file_name().to_string_lossy());
         if e.file_type()?.is_dir() {
             add_dir(zip, &e.path(), &format!("{name}/"), opts)?;
+        } else if name.ends_with(".html") {
+            // The variable list is generated from the variable table.
+            let page =
+                fs::read_to_string(e.path())?.replace("<!-- VARIABLES -->", &variables_html());
+            zip.start_file(name, opts)?;
+            zip.write_all(page.as_bytes())?;
         } else {
             zip.start_file(name, opts)?;
             zip.write_all(&fs::read(e.path())?)?;
@@ -56,6 +64,10 @@ fn main() {
         .as_slice()
     {
         ["model-description", out] => fs::write(out, model_description()),
+        ["variables-markdown"] => {
+            print!("{}", variables_markdown());
+            Ok(())
+        }
         ["pack", so, dir, out] => pack(Path::new(so), Path::new(dir), Path::new(out)),
         _ => {
             eprintln!("usage: package_fmu model-description <out.xml> | pack <lib.so> <static dir> <out.fmu>");

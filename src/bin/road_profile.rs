@@ -145,7 +145,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Option<Options>, Str
 
 /// Shortest round-trip form, but without the `0.30000000000000004` noise of `k*step`.
 fn fmt_coordinate(x: f64) -> String {
-    let s = format!("{x:.9}");
+    let s = format!("{x:.12}");
     let s = s.trim_end_matches('0');
     s.strip_suffix('.').unwrap_or(s).to_string()
 }

@@ -6,6 +6,7 @@
 
 pub mod abi;
 pub mod calls;
+pub mod documentation;
 pub mod ffi;
 pub mod guard;
 pub mod instance;

@@ -49,5 +49,4 @@ def ride(fmu, outputs, rust_master, tmp_path_factory):
             cache[key] = runners[master](fmu, scenario, outputs)
         return cache[key]
 
-    get.masters = list(runners)
     return get

@@ -226,22 +226,21 @@ def run_libcosim(fmu: Path, scenario: Scenario, names: Sequence[str]) -> Result:
         ref, kind = variables[name]
         assert initial[kind](index, ref, value), f"libcosim: cannot set initial {name}"
 
+    getters = {CosimVariableType.REAL: observer.last_real_values,
+               CosimVariableType.INTEGER: observer.last_integer_values,
+               CosimVariableType.BOOLEAN: observer.last_boolean_values}
+
     def read() -> List[float]:
-        row = []
-        for name in names:
-            ref, kind = variables[name]
-            getter = {CosimVariableType.REAL: observer.last_real_values,
-                      CosimVariableType.INTEGER: observer.last_integer_values,
-                      CosimVariableType.BOOLEAN: observer.last_boolean_values}[kind]
-            row.append(float(getter(index, [ref])[0]))
-        return row
+        return [float(getters[variables[n][1]](index, [variables[n][0]])[0]) for n in names]
+
+    def override_inputs(t: float) -> None:
+        for name, value in scenario.input_values(t).items():
+            assert manipulator.slave_real_values(index, [variables[name][0]], [value])
 
     times, rows = [], []
     for n in range(scenario.n_steps):
-        t = n * scenario.step
-        for name, value in scenario.input_values(t).items() if n > 0 else ():
-            ref, _ = variables[name]
-            assert manipulator.slave_real_values(index, [ref], [value])
+        if n > 0:  # the start-time inputs went in as initial values
+            override_inputs(n * scenario.step)
         assert execution.step(), "libcosim: step failed"
         times.append((n + 1) * step_ns / NS)
         rows.append(read())
@@ -311,11 +310,13 @@ def on_common_times(a: Result, b: Result) -> tuple:
 
 
 def relative_differences(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """|x - y| / max(|x|, |y|), 0 where |x - y| <= ATOL; NaN anywhere counts as infinite."""
-    diff = np.abs(x - y)
-    scale = np.maximum(np.abs(x), np.abs(y))
-    rel = np.where(diff <= ATOL, 0.0, diff / np.where(scale > 0, scale, 1.0))
-    return np.where(np.isnan(rel), np.inf, rel)
+    """|x - y| / max(|x|, |y|), 0 where x == y (equal infinities too) or |x - y| <= ATOL;
+    NaN anywhere counts as an infinite difference."""
+    with np.errstate(invalid="ignore"):
+        diff = np.where(x == y, 0.0, np.abs(x - y))
+        scale = np.maximum(np.abs(x), np.abs(y))
+        rel = np.where(diff <= ATOL, 0.0, diff / np.where(scale > 0, scale, 1.0))
+    return np.where(np.isnan(x) | np.isnan(y) | np.isnan(rel), np.inf, rel)
 
 
 def max_rel_disagreement(a: Result, b: Result, names: Sequence[str]) -> tuple:

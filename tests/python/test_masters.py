@@ -35,18 +35,36 @@ def test_masters_agree(ride, outputs, scenario, a, b):
     assert masters.mismatches(ra, rb, outputs) == []
 
 
+def not_finite(res, outputs) -> list:
+    """Outputs that are NaN anywhere or infinite after the start time (at T = 0 s of
+    exposure the health caution-zone bounds sqrt(8 h / T) are legitimately infinite)."""
+    later = res["time"] > 0
+    return [n for n in outputs
+            if np.isnan(res[n]).any() or not np.isfinite(res[n][later]).all()]
+
+
 @pytest.mark.parametrize("scenario", SCENARIOS, ids=lambda s: s.name)
 def test_outputs_are_finite(ride, outputs, scenario):
-    res = ride("simulate_fmu", scenario)
-    bad = [n for n in outputs if not np.all(np.isfinite(res[n]))]
-    assert bad == []
+    assert not_finite(ride("simulate_fmu", scenario), outputs) == []
 
 
-def test_external_inputs_change_the_ride(ride):
-    builtin = ride("simulate_fmu", BUILTIN_ROAD)
-    external = ride("simulate_fmu", masters.EXTERNAL_INPUTS)
-    assert not np.allclose(builtin["distance"], external["distance"])
-    assert not np.allclose(builtin["feet.a_z"], external["feet.a_z"])
+@pytest.mark.parametrize("master", MASTERS)
+def test_external_inputs_reach_the_fmu(ride, master):
+    """Each master really feeds the scenario's inputs: distance follows the varying speed."""
+    builtin = ride(master, BUILTIN_ROAD)
+    external = ride(master, masters.EXTERNAL_INPUTS)
+    assert masters.mismatches(builtin, external, ["distance", "feet.a_z", "road.front"]) != []
+    speeds = [masters.sine_road_varying_speed(t)["speed"] for t in external["time"]]
+    assert np.ptp(np.diff(external["distance"]) / np.diff(external["time"])) > 0.5 * np.ptp(speeds)
+
+
+def test_comparison_detects_a_tiny_difference(ride, outputs):
+    """The agreement check is not vacuous: a 1e-8 relative change of one value fails it."""
+    res = ride("fmu2slave", BUILTIN_ROAD)
+    changed = {k: v.copy() for k, v in res.items()}
+    changed["body.z"][1500] *= 1 + 1e-8
+    assert masters.mismatches(res, changed, outputs) != []
+    assert masters.mismatches(res, res, outputs) == []
 
 
 # --------------------------------------------------------------------------- master habits
@@ -72,7 +90,7 @@ def test_step_of_stop_time_over_500(ride, fmu, outputs):
     assert len(ic) == 501
     off = []
     for name in outputs:
-        x, y = coarse[name][ic], fine[name][i_f]
+        x, y = coarse[name][ic][1:], fine[name][i_f][1:]
         assert np.all(np.isfinite(x)), name
         scale = max(np.max(np.abs(y)), 1e-12)
         if np.max(np.abs(x - y)) > 1e-3 * scale:
@@ -87,14 +105,14 @@ def test_outputs_read_in_initialization_mode(fmu, outputs):
     with LowLevelMaster(fmu) as master:
         in_init = np.array(master.initialize(scenario, read_in_init=outputs))
         after = np.array(master.get(outputs))
-    assert np.all(np.isfinite(in_init))
+    assert not np.isnan(in_init).any()
     rel = masters.relative_differences(in_init, after)
     assert [n for n, r in zip(outputs, rel) if r > masters.RTOL] == []
 
 
 def test_tiny_extra_step_at_the_end(fmu, outputs):
     res = standard_run(fmu, outputs, extra_step=1e-9)
-    assert all(np.all(np.isfinite(res[n])) for n in outputs)
+    assert not_finite(res, outputs) == []
     speed = 20 / 3.6
     # distance ~ 167 m: its last digit is ~3e-14 m, so compare the increment to 1e-4
     assert math.isclose(res["distance"][-1] - res["distance"][-2], speed * 1e-9, rel_tol=1e-4)

@@ -113,9 +113,7 @@ impl Table {
         let mut scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
         let mut bufs = vec![vec![Complex::new(0.0, 0.0); n0]; batch];
         // Allocated in place (TrustedLen collect), so the 16 MiB table is never copied.
-        let mut nodes: Arc<[Node]> = std::iter::repeat(Node { z: 0.0, dz: 0.0 })
-            .take(n + 1)
-            .collect();
+        let mut nodes: Arc<[Node]> = std::iter::repeat_n(Node { z: 0.0, dz: 0.0 }, n + 1).collect();
         let Some(table) = Arc::get_mut(&mut nodes) else {
             unreachable!("a freshly collected Arc is unique")
         };
