@@ -252,7 +252,7 @@ pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
 }
 
 unsafe fn state_box<'a>(state: fmi2FMUstate) -> Option<&'a mut StateBox> {
-    if state.is_null() || (state as usize) % std::mem::align_of::<StateBox>() != 0 {
+    if state.is_null() || !(state as usize).is_multiple_of(std::mem::align_of::<StateBox>()) {
         return None;
     }
     let b = &mut *(state as *mut StateBox);

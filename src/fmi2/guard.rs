@@ -14,7 +14,7 @@ use super::state_machine::{allowed, Call};
 /// `c` must be null or a pointer returned by fmi2Instantiate and not yet freed; a foreign or
 /// freed pointer is refused only when its memory still reads as such (best effort).
 pub unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() || (c as usize) % std::mem::align_of::<Instance>() != 0 {
+    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Instance>()) {
         return None;
     }
     let inst = &mut *(c as *mut Instance);

@@ -153,7 +153,8 @@ impl Outputs {
         let exposure = if p.health_exposure > 0.0 {
             p.health_exposure
         } else {
-            sim.elapsed()
+            // At the very start the bounds would be infinite; one internal step keeps them finite.
+            sim.elapsed().max(p.step)
         };
         let (health_lower, health_upper) = p.health.bounds(exposure);
         Outputs {

@@ -37,6 +37,15 @@ unsafe extern "C" fn record(
         .push((status, category, message));
 }
 
+type VariadicLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
+
 pub struct Fmu {
     pub c: fmi2Component,
     pub log: Box<Log>,
@@ -46,7 +55,9 @@ pub struct Fmu {
 pub fn callbacks(log: &Log) -> Box<fmi2CallbackFunctions> {
     Box::new(fmi2CallbackFunctions {
         // SAFETY: see `record`.
-        logger: Some(unsafe { std::mem::transmute::<*const (), _>(record as *const ()) }),
+        logger: Some(unsafe {
+            std::mem::transmute::<*const (), VariadicLogger>(record as *const ())
+        }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
