@@ -459,6 +459,14 @@ fn validate_rejects_bad_parameters() {
         assert!(err.contains("road."), "message names the variable: {err}");
         assert!(RoadProfile::new(p).is_err());
     }
+    // Valid on its own, but omega^-waviness overflows.
+    let overflow = RoadParams {
+        waviness: 400.0,
+        ..base.clone()
+    };
+    assert!(RoadProfile::new(&overflow)
+        .unwrap_err()
+        .contains("road.waviness"));
     // A flat road does not need a harmonic in the band, nor a bounded grid.
     let flat = RoadParams {
         phi0: 0.0,

@@ -348,6 +348,49 @@ impl Simulator {
         }
     }
 
+    /// Redoes a partial step in pieces ending on the absolute sub-grid `k*step/SUBSTEPS` of the
+    /// current cell, choosing the contact mode at the start of each piece (as `substeps` does).
+    fn partial_substeps(&mut self, target: GridTime, road_end: RoadSample) {
+        let h = self.params().step;
+        let hs = h / SUBSTEPS as f64;
+        let end = if target.n == self.now.n {
+            target.frac
+        } else {
+            h
+        };
+        let mut a = self.now.frac;
+        let mut road_a = self.road_now;
+        for k in 1..=SUBSTEPS {
+            let grid = if k == SUBSTEPS { h } else { k as f64 * hs };
+            if grid - a <= GRID_SNAP * h {
+                continue;
+            }
+            let last = end - grid <= GRID_SNAP * h;
+            let (b, road_b) = if last {
+                (end, road_end)
+            } else {
+                let at = GridTime {
+                    n: self.now.n,
+                    frac: grid,
+                };
+                (grid, self.road_at(at))
+            };
+            let mode = self.contact_mode(&self.x, &road_a);
+            let step = if (b - a - hs).abs() <= GRID_SNAP * h {
+                self.cache.sub(&self.plant, mode, SUBSTEPS)
+            } else {
+                self.cache.partial(&self.plant, mode, b - a)
+            };
+            step.apply(&self.x, &Self::hermite(&road_a, &road_b), &mut self.scratch);
+            std::mem::swap(&mut self.x, &mut self.scratch);
+            a = b;
+            road_a = road_b;
+            if last {
+                break;
+            }
+        }
+    }
+
     /// A step to `target` within the current cell or to the next grid point.
     fn partial_step(&mut self, target: GridTime) {
         let h = self.params().step;
@@ -363,7 +406,11 @@ impl Simulator {
             &Self::hermite(&self.road_now, &road_next),
             &mut self.scratch,
         );
-        std::mem::swap(&mut self.x, &mut self.scratch);
+        if self.contact_mode(&self.scratch, &road_next) != self.mode {
+            self.partial_substeps(target, road_next);
+        } else {
+            std::mem::swap(&mut self.x, &mut self.scratch);
+        }
         self.now = target;
         self.road_now = road_next;
         self.mode = self.contact_mode(&self.x, &self.road_now);

@@ -48,6 +48,14 @@ impl RoadProfile {
             return Ok(Self::flat());
         }
         let (i_min, harmonics) = harmonics::generate(params);
+        if let Some(h) = harmonics.iter().find(|h| !h.amplitude.is_finite()) {
+            // Only extreme waviness gets here: omega^-waviness overflows.
+            return Err(format!(
+                "road.phi0*Omega^-road.waviness overflows at Omega = {} rad/m: reduce \
+                 road.waviness ({}) or raise road.omega_min",
+                h.omega, params.waviness
+            ));
+        }
         let i_max = i_min + harmonics.len() as u64 - 1;
         let n = synthesis::grid_size(&harmonics, i_max, params.length);
         let table = Table::synthesize(&harmonics, i_min, n, params.length);
