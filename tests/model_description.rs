@@ -227,3 +227,13 @@ fn spec_names_are_all_there() {
     }
     assert!(p.categories.contains(&"logStatusError".to_string()));
 }
+
+#[test]
+fn readme_variable_list_is_generated_from_the_table() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    assert!(
+        readme.contains(&escooter::fmi2::documentation::variables_markdown()),
+        "README's variable list is stale: paste `package_fmu variables-markdown`"
+    );
+}
