@@ -1,5 +1,5 @@
-//! Benchmarks of the built-in road: building the default 1 km profile (harmonics + inverse FFT
-//! synthesis) and one O(1) height-and-slope evaluation.
+//! Benchmarks of the built-in road: building the default 1 km profile (harmonics, grid-size
+//! estimate, inverse FFT synthesis) and one O(1) quintic height-and-slope evaluation.
 
 use std::hint::black_box;
 

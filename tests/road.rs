@@ -22,16 +22,19 @@ fn distances(count: usize, lo: f64, hi: f64, seed: u64) -> Vec<f64> {
         .collect()
 }
 
-/// Max over `s` of |fast - direct| relative to the r.m.s. of height and of slope.
-fn interpolation_error(road: &RoadProfile, s: &[f64]) -> (f64, f64) {
-    let rms_z = road.variance().sqrt();
-    // Slope variance sum(A^2*Omega^2/2), analytic like `variance`.
-    let rms_dz = road
-        .harmonics()
+/// Analytic r.m.s. slope `sqrt(sum(A^2*Omega^2/2))`, like `variance` for the height.
+fn slope_rms(road: &RoadProfile) -> f64 {
+    road.harmonics()
         .iter()
         .map(|h| 0.5 * (h.amplitude * h.omega).powi(2))
         .sum::<f64>()
-        .sqrt();
+        .sqrt()
+}
+
+/// Max over `s` of |fast - direct| relative to the r.m.s. of height and of slope.
+fn interpolation_error(road: &RoadProfile, s: &[f64]) -> (f64, f64) {
+    let rms_z = road.variance().sqrt();
+    let rms_dz = slope_rms(road);
     s.iter().fold((0.0_f64, 0.0_f64), |(ez, edz), &s| {
         let (z, dz) = road.height_and_slope(s);
         let (zd, dzd) = road.direct_height_and_slope(s);
@@ -169,6 +172,7 @@ fn seed_1_is_pinned() {
         (999.99, 0.009242148117517545, 0.0025715426011261025),
     ];
     let rms = road.variance().sqrt();
+    let rms_dz = slope_rms(&road);
     assert!((road.variance() - 3.33693987277268e-05).abs() < 1e-12 * road.variance());
     for (s, z, dz) in expected {
         let (zd, dzd) = road.direct_height_and_slope(s);
@@ -178,8 +182,8 @@ fn seed_1_is_pinned() {
             "direct dz({s}) = {dzd} vs {dz}"
         );
         let (zf, dzf) = road.height_and_slope(s);
-        assert!((zf - z).abs() < 1e-6 * rms, "z({s}) = {zf} vs {z}");
-        assert!((dzf - dz).abs() < 1e-5 * rms, "dz({s}) = {dzf} vs {dz}");
+        assert!((zf - z).abs() < 1e-7 * rms, "z({s}) = {zf} vs {z}");
+        assert!((dzf - dz).abs() < 1e-6 * rms_dz, "dz({s}) = {dzf} vs {dz}");
     }
 }
 
@@ -311,12 +315,12 @@ fn interpolation_matches_direct_sum() {
             road.grid_len(),
             road.grid_step()
         );
-        assert!(ez < 1e-6, "height error ratio {ez:e}");
+        assert!(ez < 1e-7, "height error ratio {ez:e}");
         // The nodes are exact to rounding (the direct sum itself carries ~1e-12: omega*s reaches
         // 2e4 rad).
         let step = road.grid_step();
         let nodes: Vec<f64> = (0..road.grid_len())
-            .step_by(road.grid_len() / 500)
+            .step_by((road.grid_len() / 500).max(1))
             .map(|k| k as f64 * step)
             .collect();
         let (nz, ndz) = interpolation_error(&road, &nodes);
@@ -324,6 +328,74 @@ fn interpolation_matches_direct_sum() {
         assert!(nz < 1e-10 && ndz < 1e-10);
         assert!(edz < 1e-6, "slope error ratio {edz:e}");
     }
+}
+
+/// The returned slope is the derivative of the returned height (a fourth-order central
+/// difference, accurate to ~1e-10 of the slope r.m.s.), not a separate interpolation, whose
+/// mismatch would be of the order of the interpolation error (~1e-7 here); and height and slope
+/// are continuous across the nodes.
+#[test]
+fn slope_is_derivative_of_interpolated_height() {
+    let rough = RoadParams {
+        phi0: 512e-6,
+        seed: 7,
+        amplitude: AmplitudeConvention::Paper,
+        length: 250.0,
+        omega_min: 0.1,
+        omega_max: 20.0,
+        waviness: 1.5,
+    };
+    for (name, params) in [("default", RoadParams::default()), ("rough", rough)] {
+        let road = RoadProfile::new(&params).unwrap();
+        let (rms_z, rms_dz) = (road.variance().sqrt(), slope_rms(&road));
+        let z = |s: f64| road.height_and_slope(s).0;
+        // A power-of-two offset about 1e-3 of a step and s on a 2^-20 m grid, so that the
+        // stencil points are exact.
+        let d = 2.0_f64.powf((1e-3 * road.grid_step()).log2().floor());
+        let l = params.length;
+        let mut worst = 0.0_f64;
+        for s in distances(3000, -l, 2.0 * l, 11) {
+            let s = (s * 1_048_576.0).round() / 1_048_576.0;
+            let fd = (8.0 * (z(s + d) - z(s - d)) - (z(s + 2.0 * d) - z(s - 2.0 * d))) / (12.0 * d);
+            worst = worst.max((fd - road.height_and_slope(s).1).abs() / rms_dz);
+        }
+        eprintln!("{name}: max |finite difference of height - slope| / slope rms {worst:.2e}");
+        assert!(worst < 1e-9, "{name}: {worst:e}");
+        // Either side of a node, 1e-11 of a step away (near s = 0, where that is well above
+        // the rounding of s), height and slope agree.
+        let step = road.grid_step();
+        let e = 1e-11 * step;
+        let mut jump = (0.0_f64, 0.0_f64);
+        for k in 1..=256 {
+            let s = k as f64 * step;
+            let (zl, dzl) = road.height_and_slope(s - e);
+            let (zr, dzr) = road.height_and_slope(s + e);
+            jump.0 = jump.0.max((zr - zl - 2.0 * e * dzl).abs() / rms_z);
+            jump.1 = jump.1.max((dzr - dzl).abs() / rms_dz);
+        }
+        eprintln!(
+            "{name}: max jump across nodes / rms: height {:.2e}, slope {:.2e}",
+            jump.0, jump.1
+        );
+        assert!(jump.0 < 1e-13 && jump.1 < 1e-10, "{name}: {jump:?}");
+    }
+}
+
+/// Hundreds of instances run side by side: one default profile (height, slope and curvature,
+/// 3 x 8 bytes per node) must stay within 3.2 MiB, on a power-of-two grid of at least 8 nodes
+/// per shortest wavelength (harmonic index 3000).
+#[test]
+fn default_profile_memory_is_bounded() {
+    let road = default_road();
+    let n = road.grid_len();
+    let bytes = n * 3 * 8;
+    eprintln!(
+        "default: N = {n} nodes, {bytes} bytes = {:.2} MiB",
+        bytes as f64 / (1 << 20) as f64
+    );
+    assert!(bytes as f64 <= 3.2 * (1 << 20) as f64, "{bytes} bytes");
+    assert!(n.is_power_of_two() && n >= 8 * 3000, "N = {n}");
+    assert_eq!(road.grid_step(), 1000.0 / n as f64);
 }
 
 #[test]
@@ -334,7 +406,7 @@ fn profile_is_periodic() {
         let (z0, _) = road.height_and_slope(s);
         for k in [-2.0, -1.0, 1.0, 7.0] {
             let (z, _) = road.height_and_slope(s + k * 1000.0);
-            assert!((z - z0).abs() < 1e-6 * rms);
+            assert!((z - z0).abs() < 1e-7 * rms);
         }
     }
 }

@@ -192,6 +192,14 @@ fn render(guid: &str) -> String {
     xml
 }
 
+/// 1-based index of a variable in ModelVariables.
+fn index_by_name(name: &str) -> usize {
+    1 + VARIABLES
+        .iter()
+        .position(|v| v.name == name)
+        .expect("dependencies name variables of the table")
+}
+
 fn range_bound(v: &super::variables::Variable, x: f64) -> String {
     match v.kind {
         super::variables::Kind::Integer => (x as i64).to_string(),

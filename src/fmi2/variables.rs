@@ -424,3 +424,17 @@ pub static UNITS: &[Unit] = &[
     ("rad/s", Some([0, 0, -1, 1]), &[]),
     ("s", Some([0, 0, 1, 0]), &[]),
 ];
+
+/// Inputs an output depends on directly (without stepping), for ModelStructure/Outputs.
+///
+/// Body accelerations feel the rear tyre, whose road rate is `speed * slope`; the front tyre
+/// meets `road_height` itself. Everything else depends on the inputs only through the state.
+pub fn direct_dependencies(v: &Variable) -> &'static [&'static str] {
+    match v.name {
+        "feet.a_z" | "feet.a_x" | "seat.a_z" | "seat.a_x" | "hands.a_z" | "hands.a_x" => &["speed"],
+        "tire.rear_force" | "tire.rear_contact" => &["speed"],
+        "tire.front_force" | "tire.front_contact" => &["road_height", "speed"],
+        "road.front" => &["road_height"],
+        _ => &[],
+    }
+}

@@ -13,8 +13,8 @@ use super::Harmonic;
 /// still admits `i = 10` (the defaults must give exactly `i = 10..=3000`).
 const GRID_TOLERANCE: f64 = 1e-9;
 
-/// Largest admitted harmonic index; keeps the synthesized table (at least 16 nodes per period of
-/// the highest harmonic) within `synthesis::MAX_NODES`.
+/// Largest admitted harmonic index; keeps the synthesized table (at least 8 nodes per period of
+/// the highest harmonic, some 16 for the error tolerances) within `synthesis::MAX_NODES`.
 pub(super) const MAX_HARMONIC_INDEX: u64 = 1 << 18;
 
 /// `2^-53`, the spacing of the 53-bit uniform grid in [0, 1).

@@ -5,10 +5,13 @@
 //! and phases from a portable seeded ChaCha20 stream. The profile is periodic with `length`.
 //!
 //! The harmonic sum is too slow to evaluate at every solver step (2991 harmonics by default), so
-//! [`RoadProfile::new`] synthesizes height and slope once, by inverse FFT, on a uniform grid
-//! over one period; [`RoadProfile::height_and_slope`] then interpolates with cubic Hermite
-//! polynomials through the exact node values and slopes, in O(1) and without allocation, with
-//! an error below 1e-6 of the r.m.s. of height and of slope.
+//! [`RoadProfile::new`] synthesizes height, slope and curvature once, by inverse FFT, on a
+//! uniform grid over one period; [`RoadProfile::height_and_slope`] then interpolates the height
+//! with quintic Hermite polynomials through the exact node heights, slopes and curvatures, and
+//! returns that interpolant's exact derivative as the slope, in O(1) and without allocation.
+//! The grid is the smallest power of two (at least 8 nodes per shortest wavelength) whose
+//! estimated error is below 1e-7 of the r.m.s. height and 1e-6 of the r.m.s. slope: 2^16 nodes
+//! of 24 bytes, 1.5 MiB, for the default road.
 
 mod harmonics;
 mod params;
@@ -99,7 +102,8 @@ impl RoadProfile {
     }
 
     /// Height [m] and slope dz/ds [1] at distance s [m] (any real s, negative too; periodic with
-    /// `length`). O(1), no allocation.
+    /// `length`). The slope is the exact derivative of the interpolated height. O(1), no
+    /// allocation.
     #[inline]
     pub fn height_and_slope(&self, s: f64) -> (f64, f64) {
         match &self.table {

@@ -1,6 +1,7 @@
-//! One-off synthesis of height and slope on a uniform grid over one period (inverse FFT), and
-//! their O(1) cubic Hermite evaluation at any distance.
+//! One-off synthesis of height, slope and curvature on a uniform grid over one period (inverse
+//! FFT), their O(1) quintic Hermite evaluation at any distance, and the choice of the grid size.
 
+use std::f64::consts::TAU;
 use std::sync::Arc;
 
 use rustfft::num_complex::Complex;
@@ -8,26 +9,43 @@ use rustfft::FftPlanner;
 
 use super::Harmonic;
 
-/// Upper bound on the grid size: 2^22 nodes of 16 bytes, 64 MiB.
+/// Upper bound on the grid size: 2^22 nodes of 24 bytes, 96 MiB (reached only for
+/// `road.length*road.omega_max/(2*pi)` near `harmonics::MAX_HARMONIC_INDEX`).
 const MAX_NODES: usize = 1 << 22;
 
-/// Nodes per period of the highest harmonic, at least (below this the estimate below is
-/// no longer meaningful).
-const MIN_NODES_PER_WAVELENGTH: usize = 16;
+/// Fewest nodes per period of the highest harmonic; also at least `MIN_NODES` in all.
+const MIN_NODES_PER_WAVELENGTH: usize = 8;
 
-/// Target for the estimated worst-phase interpolation error, relative to the r.m.s. of height
-/// (and of slope). Peaks over many random distances stay a few times above this, under 1e-6.
-const ERROR_TARGET: f64 = 2e-8;
+/// Fewest nodes of any grid.
+const MIN_NODES: usize = 64;
 
-/// Exact height and slope at one grid node.
+/// Admitted worst interpolation error of height, relative to the r.m.s. height.
+pub(super) const HEIGHT_TOLERANCE: f64 = 1e-7;
+
+/// Admitted worst interpolation error of slope, relative to the r.m.s. slope.
+pub(super) const SLOPE_TOLERANCE: f64 = 1e-6;
+
+/// Peak-to-r.m.s. factor assumed for the error over a whole road. The error at a fixed position
+/// `t` in the cell is a sum over random-phase harmonics, near Gaussian: over the ~10^5..10^6
+/// independent cells and positions of a road its maximum is about `sqrt(2*ln(10^6))` = 5.3
+/// standard deviations. (With few harmonics the exact bound `sum A_i*|e_i|` is used instead
+/// when smaller.)
+const PEAK_FACTOR: f64 = 6.0;
+
+/// Positions `t = k/(2*ESTIMATE_POINTS)`, `k = 1..=ESTIMATE_POINTS`, sampled by the error
+/// estimate; the error magnitudes are symmetric about `t = 1/2`.
+const ESTIMATE_POINTS: usize = 16;
+
+/// Exact height, slope and curvature at one grid node.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Node {
     z: f64,
     dz: f64,
+    d2z: f64,
 }
 
-/// Height and slope of one road period on `n` uniform nodes, with node `n` repeating node 0 so
-/// that an interval never wraps.
+/// Height, slope and curvature of one road period on `n` uniform nodes, with node `n` repeating
+/// node 0 so that an interval never wraps.
 #[derive(Clone, Debug)]
 pub(super) struct Table {
     nodes: Arc<[Node]>,
@@ -36,33 +54,109 @@ pub(super) struct Table {
     inv_step: f64,
 }
 
-/// Spectral moment `sum A_i^2 * Omega_i^p`.
-fn moment(harmonics: &[Harmonic], p: i32) -> f64 {
-    harmonics
-        .iter()
-        .map(|h| h.amplitude * h.amplitude * h.omega.powi(p))
-        .sum()
+/// Quintic Hermite interpolant on the unit cell `t` in [0, 1] through values `z0`, `z1`, first
+/// derivatives `d0`, `d1` and second derivatives `c0`, `c1` (all with respect to `t`): its value
+/// and its exact derivative with respect to `t` at `t`.
+#[inline(always)]
+fn quintic(z0: f64, d0: f64, c0: f64, z1: f64, d1: f64, c1: f64, t: f64) -> (f64, f64) {
+    let dz = z1 - z0;
+    let a2 = 0.5 * c0;
+    let a3 = 10.0 * dz - 6.0 * d0 - 4.0 * d1 - 1.5 * c0 + 0.5 * c1;
+    let a4 = -15.0 * dz + 8.0 * d0 + 7.0 * d1 + 1.5 * c0 - c1;
+    let a5 = 6.0 * dz - 3.0 * (d0 + d1) - 0.5 * (c0 - c1);
+    let value = z0 + t * (d0 + t * (a2 + t * (a3 + t * (a4 + t * a5))));
+    let derivative = d0 + t * (2.0 * a2 + t * (3.0 * a3 + t * (4.0 * a4 + t * 5.0 * a5)));
+    (value, derivative)
 }
 
-/// Smallest power of two `n` (within `MAX_NODES`) whose estimated cubic Hermite error meets
-/// `ERROR_TARGET`. On `[x0, x0+h]` the error is `z''''*h^4*t^2*(1-t)^2/24`, at most
-/// `h^4/384*z''''`; for the slope `h^3*|2t(1-t)(1-2t)|/24*z''''`, at most `h^3/124.7*z''''`.
-/// The random-phase road is near Gaussian, so r.m.s. values stand for `z''''`, `z'` and `z`.
-pub(super) fn grid_size(harmonics: &[Harmonic], i_max: u64, length: f64) -> usize {
-    let (m0, m2, m8) = (
-        moment(harmonics, 0),
-        moment(harmonics, 2),
-        moment(harmonics, 8),
+/// Interpolation errors of `e^{i*theta*t}` on the unit cell at `t`: `|p(t) - e^{i theta t}|` and
+/// `|p'(t) - i*theta*e^{i theta t}|`, `p` the quintic Hermite interpolant computed exactly as
+/// [`Table::eval`] does. `(cos, sin)` of `theta` are passed in.
+fn unit_errors(theta: f64, cos_theta: f64, sin_theta: f64, t: f64) -> (f64, f64) {
+    let theta2 = theta * theta;
+    // Real part of the data (1, i theta, -theta^2) at 0 and e^{i theta} times it at 1, then the
+    // imaginary part.
+    let (re, dre) = quintic(
+        1.0,
+        0.0,
+        -theta2,
+        cos_theta,
+        -theta * sin_theta,
+        -theta2 * cos_theta,
+        t,
     );
-    let height_ratio = if m0 > 0.0 { (m8 / m0).sqrt() } else { 0.0 };
-    let slope_ratio = if m2 > 0.0 { (m8 / m2).sqrt() } else { 0.0 };
+    let (im, dim) = quintic(
+        0.0,
+        theta,
+        0.0,
+        sin_theta,
+        theta * cos_theta,
+        -theta2 * sin_theta,
+        t,
+    );
+    let (sin_t, cos_t) = (theta * t).sin_cos();
+    (
+        (re - cos_t).hypot(im - sin_t),
+        (dre + theta * sin_t).hypot(dim - theta * cos_t),
+    )
+}
+
+/// Estimated worst interpolation errors of height and of slope, relative to their r.m.s., on
+/// `n` nodes over `length`.
+///
+/// The interpolation is linear and exact per harmonic, so on a cell starting at `s0` harmonic
+/// `A*sin(omega*s + phi)` contributes `Im(A*e^{i(omega*s0 + phi)}*e(t))`, `e` the unit-cell error
+/// of `e^{i*theta*t}` with `theta = omega*h` (for the slope, of its derivative divided by `h`).
+/// Over random phases the error at `t` has variance `sum A_i^2*|e_i(t)|^2/2` and is bounded by
+/// `sum A_i*|e_i(t)|`; the estimate is the smaller of that bound and `PEAK_FACTOR` standard
+/// deviations, maximized over `t`. (To leading order `e(t) = (i theta)^6 t^3 (1-t)^3/720`: the
+/// height error peaks at `t = 1/2` with `h^6/46080*z^(6)`, the slope error at `t = 0.276` with
+/// `h^5/13410*z^(6)`.)
+pub(super) fn error_estimate(harmonics: &[Harmonic], n: usize, length: f64) -> (f64, f64) {
+    let h = length / n as f64;
+    let mut var = [[0.0; ESTIMATE_POINTS]; 2];
+    let mut bound = [[0.0; ESTIMATE_POINTS]; 2];
+    let (mut m0, mut m2) = (0.0, 0.0);
+    for harmonic in harmonics {
+        let a = harmonic.amplitude;
+        m0 += a * a;
+        m2 += (a * harmonic.omega).powi(2);
+        let theta = harmonic.omega * h;
+        let (sin_theta, cos_theta) = theta.sin_cos();
+        for k in 0..ESTIMATE_POINTS {
+            let t = (k + 1) as f64 / (2 * ESTIMATE_POINTS) as f64;
+            let (e, de) = unit_errors(theta, cos_theta, sin_theta, t);
+            let (ez, edz) = (a * e, a * de / h);
+            var[0][k] += ez * ez;
+            var[1][k] += edz * edz;
+            bound[0][k] += ez;
+            bound[1][k] += edz;
+        }
+    }
+    let worst = |which: usize, m: f64| {
+        if m <= 0.0 {
+            return 0.0;
+        }
+        (0..ESTIMATE_POINTS)
+            .map(|k| (PEAK_FACTOR * (0.5 * var[which][k]).sqrt()).min(bound[which][k]))
+            .fold(0.0, f64::max)
+            / (0.5 * m).sqrt()
+    };
+    (worst(0, m0), worst(1, m2))
+}
+
+/// Smallest power of two `n` (within `MAX_NODES`, at least `MIN_NODES` and
+/// `MIN_NODES_PER_WAVELENGTH` per period of the highest harmonic) whose [`error_estimate`] meets
+/// `HEIGHT_TOLERANCE` and `SLOPE_TOLERANCE`.
+pub(super) fn grid_size(harmonics: &[Harmonic], i_max: u64, length: f64) -> usize {
     let wavelength_nodes = (i_max as usize).saturating_mul(MIN_NODES_PER_WAVELENGTH);
-    let mut n = wavelength_nodes.max(64).next_power_of_two().min(MAX_NODES);
+    let mut n = wavelength_nodes
+        .max(MIN_NODES)
+        .next_power_of_two()
+        .min(MAX_NODES);
     while n < MAX_NODES {
-        let h = length / n as f64;
-        let height_err = h.powi(4) / 384.0 * height_ratio;
-        let slope_err = h.powi(3) / 124.7 * slope_ratio;
-        if height_err <= ERROR_TARGET && slope_err <= ERROR_TARGET {
+        let (height_err, slope_err) = error_estimate(harmonics, n, length);
+        if height_err < HEIGHT_TOLERANCE && slope_err < SLOPE_TOLERANCE {
             break;
         }
         n *= 2;
@@ -71,69 +165,81 @@ pub(super) fn grid_size(harmonics: &[Harmonic], i_max: u64, length: f64) -> usiz
 }
 
 impl Table {
-    /// Synthesizes `z + i*z'` on `n` nodes (a power of two, `n >= 16*i` for every harmonic
-    /// index `i`); `harmonics[k]` has index `i_min + k`.
+    /// Synthesizes `z`, `z'` and `z''` on `n` nodes (a power of two, `n >= 8*i` for every
+    /// harmonic index `i`, `n >= 64`); `harmonics[k]` has index `i_min + k`.
     ///
-    /// z = sum A sin(w s + p) has bins -i/2*A*e^{ip} at +i and the conjugate at -i, and
-    /// z' = sum A w cos(w s + p) has A*w*e^{ip}/2 at +i and the conjugate at -i. Both are real, so
-    /// the spectrum X = Z + i*Z' transforms back to exactly z + i*z'.
+    /// z = sum A sin(w s + p) has bins -i*A*e^{ip}/2 at +i and the conjugate at -i; each
+    /// derivative multiplies bin +-i by +-i*w. z, z' and z'' are real, so the spectrum
+    /// X = Z + i*Z' transforms back to exactly z + i*z', and Z'' to z''.
     ///
-    /// The spectrum is sparse (the default grid is ~350 times oversampled), so instead of one
-    /// size-n transform this runs `k = n/n0` small ones of size `n0 > 2*i_max`: node `m*k + r`
-    /// is `sum_i X_i e^{2 pi i (i r/n)} e^{2 pi i (i m/n0)}`, i.e. bin i of transform r holds
+    /// The spectrum is sparse (the grid is oversampled), so instead of size-n transforms this
+    /// runs `k = n/n0` pairs of small ones of size `n0 > 2*i_max`: node `m*k + r` is
+    /// `sum_i X_i e^{2 pi i (i r/n)} e^{2 pi i (i m/n0)}`, i.e. bin i of transform r holds
     /// `X_i*w_i^r` with `w_i = e^{2 pi i i/n}`. Cache-sized transforms and no size-n scratch make
-    /// this several times faster and lighter than the direct transform.
+    /// this faster and lighter than the direct transform.
     pub(super) fn synthesize(harmonics: &[Harmonic], i_min: u64, n: usize, length: f64) -> Self {
         let i_min = i_min as usize;
         let i_max = i_min + harmonics.len().saturating_sub(1);
-        let n0 = (4 * i_max).next_power_of_two().clamp(64, n);
+        let n0 = (4 * i_max).next_power_of_two().max(MIN_NODES).min(n);
         let k = n / n0;
-        // Transforms per batch: four consecutive nodes fill a 64-byte cache line of the table.
+        // Transforms per batch: consecutive nodes share cache lines of the table.
         let batch = k.min(4);
 
-        // Per harmonic: running spectral values at +i and -i, and the per-transform rotation.
+        // Per harmonic: the running bin factor A/2*e^{ip}*w^r, the rotation w and omega.
         let j = Complex::new(0.0, 1.0);
-        let mut state: Vec<(Complex<f64>, Complex<f64>, Complex<f64>)> = harmonics
+        let mut state: Vec<(Complex<f64>, Complex<f64>, f64)> = harmonics
             .iter()
             .enumerate()
             .map(|(idx, h)| {
                 let (sin_p, cos_p) = h.phase.sin_cos();
-                let e = Complex::new(cos_p, sin_p) * (0.5 * h.amplitude);
-                let angle = std::f64::consts::TAU * (i_min + idx) as f64 / n as f64;
+                let angle = TAU * (i_min + idx) as f64 / n as f64;
                 let (sin_w, cos_w) = angle.sin_cos();
                 (
-                    j * (h.omega - 1.0) * e,
-                    j * (h.omega + 1.0) * e.conj(),
+                    Complex::new(cos_p, sin_p) * (0.5 * h.amplitude),
                     Complex::new(cos_w, sin_w),
+                    h.omega,
                 )
             })
             .collect();
 
         let fft = FftPlanner::new().plan_fft_inverse(n0);
-        let mut scratch = vec![Complex::new(0.0, 0.0); fft.get_inplace_scratch_len()];
-        let mut bufs = vec![vec![Complex::new(0.0, 0.0); n0]; batch];
-        // Allocated in place (TrustedLen collect), so the 16 MiB table is never copied.
-        let mut nodes: Arc<[Node]> = std::iter::repeat_n(Node { z: 0.0, dz: 0.0 }, n + 1).collect();
+        let zero = Complex::new(0.0, 0.0);
+        let mut scratch = vec![zero; fft.get_inplace_scratch_len()];
+        // Per transform r of the batch: z + i*z' and z''.
+        let mut bufs = vec![(vec![zero; n0], vec![zero; n0]); batch];
+        // Allocated in place (TrustedLen collect), so the table is never copied.
+        let blank = Node {
+            z: 0.0,
+            dz: 0.0,
+            d2z: 0.0,
+        };
+        let mut nodes: Arc<[Node]> = std::iter::repeat_n(blank, n + 1).collect();
         let Some(table) = Arc::get_mut(&mut nodes) else {
             unreachable!("a freshly collected Arc is unique")
         };
         for r0 in (0..k).step_by(batch) {
-            for buf in bufs.iter_mut() {
-                buf.fill(Complex::new(0.0, 0.0));
-                for (idx, (pos, neg, w)) in state.iter_mut().enumerate() {
+            for (first, second) in bufs.iter_mut() {
+                first.fill(zero);
+                second.fill(zero);
+                for (idx, (e, w, omega)) in state.iter_mut().enumerate() {
                     let i = i_min + idx;
-                    buf[i] = *pos;
-                    buf[n0 - i] = *neg;
-                    *pos *= *w;
-                    *neg *= w.conj();
+                    let (pos, neg) = (*e, e.conj());
+                    // Z = -i*e at +i, i*e* at -i; Z' = w*e, w*e*; Z'' = i*w^2*e, -i*w^2*e*.
+                    first[i] = j * (*omega - 1.0) * pos;
+                    first[n0 - i] = j * (*omega + 1.0) * neg;
+                    second[i] = j * (*omega * *omega) * pos;
+                    second[n0 - i] = -j * (*omega * *omega) * neg;
+                    *e *= *w;
                 }
-                fft.process_with_scratch(buf, &mut scratch);
+                fft.process_with_scratch(first, &mut scratch);
+                fft.process_with_scratch(second, &mut scratch);
             }
             for (m, row) in table[..n].chunks_exact_mut(k).enumerate() {
-                for (node, buf) in row[r0..r0 + batch].iter_mut().zip(&bufs) {
+                for (node, (first, second)) in row[r0..r0 + batch].iter_mut().zip(&bufs) {
                     *node = Node {
-                        z: buf[m].re,
-                        dz: buf[m].im,
+                        z: first[m].re,
+                        dz: first[m].im,
+                        d2z: second[m].re,
                     };
                 }
             }
@@ -162,22 +268,79 @@ impl Table {
         self.nodes.len() - 1
     }
 
-    /// Height and slope at `s` by cubic Hermite interpolation; periodic, NaN for non-finite `s`.
+    /// Height and slope at `s` by quintic Hermite interpolation through the node heights, slopes
+    /// and curvatures; the slope is the exact derivative of the interpolated height (C2 across
+    /// nodes). Periodic, NaN for non-finite `s`.
     #[inline]
     pub(super) fn eval(&self, s: f64) -> (f64, f64) {
         // rem_euclid is exact; it may return `length` itself for tiny negative s, which lands
         // on the duplicated last node.
-        let x = s.rem_euclid(self.length) * self.inv_step;
+        let r = s.rem_euclid(self.length);
         // Truncation is floor for x >= 0; NaN gives 0 and propagates through t.
-        let j = (x as usize).min(self.len() - 1);
-        let t = x - j as f64;
+        let j = ((r * self.inv_step) as usize).min(self.len() - 1);
+        // The offset in the cell from r itself, not from r*inv_step - j, which would add a
+        // rounding of r/step (~1e-11 of a step on the default grid). With a power-of-two
+        // grid of the default length, j*step and the difference are exact. A t a rounding
+        // outside [0, 1] is harmless: the interpolant is C2 across nodes.
+        let t = (r - j as f64 * self.step) * self.inv_step;
         let (a, b) = (self.nodes[j], self.nodes[j + 1]);
-        let (m0, m1) = (a.dz * self.step, b.dz * self.step);
-        let d = b.z - a.z;
-        let c2 = 3.0 * d - 2.0 * m0 - m1;
-        let c3 = m0 + m1 - 2.0 * d;
-        let z = a.z + t * (m0 + t * (c2 + t * c3));
-        let dz = (m0 + t * (2.0 * c2 + t * 3.0 * c3)) * self.inv_step;
-        (z, dz)
+        let (h, h2) = (self.step, self.step * self.step);
+        let (z, dz_dt) = quintic(a.z, a.dz * h, a.d2z * h2, b.z, b.dz * h, b.d2z * h2, t);
+        (z, dz_dt * self.inv_step)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{harmonics, RoadParams};
+    use super::*;
+
+    /// Max over many distances of the table error against the direct sum, relative to the
+    /// r.m.s. of height and of slope.
+    fn measured_error(harmonics: &[Harmonic], table: &Table) -> (f64, f64) {
+        let (mut m0, mut m2) = (0.0, 0.0);
+        for h in harmonics {
+            m0 += 0.5 * h.amplitude * h.amplitude;
+            m2 += 0.5 * (h.amplitude * h.omega).powi(2);
+        }
+        let (mut ez, mut edz) = (0.0_f64, 0.0_f64);
+        let count = 4000;
+        for q in 0..count {
+            // A low-discrepancy walk over the period, off the nodes.
+            let s = table.length() * ((q as f64 * 0.618_033_988_749_895) % 1.0);
+            let (z, dz) = table.eval(s);
+            let (zd, dzd) = harmonics.iter().fold((0.0, 0.0), |(z, dz), h| {
+                let (sin, cos) = (h.omega * s + h.phase).sin_cos();
+                (z + h.amplitude * sin, dz + h.amplitude * h.omega * cos)
+            });
+            ez = ez.max((z - zd).abs() / m0.sqrt());
+            edz = edz.max((dz - dzd).abs() / m2.sqrt());
+        }
+        (ez, edz)
+    }
+
+    /// The estimate bounds the measured error at the chosen size, and at half that size both
+    /// estimate and measurement miss the tolerance: the chosen size is the smallest.
+    #[test]
+    fn grid_size_is_smallest_meeting_tolerances() {
+        let params = RoadParams::default();
+        let (i_min, harmonics) = harmonics::generate(&params);
+        let i_max = i_min + harmonics.len() as u64 - 1;
+        let n = grid_size(&harmonics, i_max, params.length);
+        for (size, meets) in [(n, true), (n / 2, false)] {
+            let (hz, hdz) = error_estimate(&harmonics, size, params.length);
+            let table = Table::synthesize(&harmonics, i_min, size, params.length);
+            let (ez, edz) = measured_error(&harmonics, &table);
+            eprintln!(
+                "N = {size}: estimate height {hz:.2e} slope {hdz:.2e}, measured height \
+                 {ez:.2e} slope {edz:.2e}"
+            );
+            assert!(
+                ez <= hz && edz <= hdz,
+                "the estimate bounds the measurement"
+            );
+            let ok = ez < HEIGHT_TOLERANCE && edz < SLOPE_TOLERANCE;
+            assert_eq!(ok, meets);
+        }
     }
 }
