@@ -237,3 +237,28 @@ fn readme_variable_list_is_generated_from_the_table() {
         "README's variable list is stale: paste `package_fmu variables-markdown`"
     );
 }
+
+#[test]
+fn output_dependencies_in_the_xml_name_the_inputs() {
+    let xml = model_description();
+    // road_height and speed are variables 1 and 2.
+    assert!(
+        xml.contains(r#"dependencies="1 2""#),
+        "tire.front_force depends on both inputs"
+    );
+    assert!(
+        xml.contains(r#"dependencies="2""#),
+        "accelerations depend on speed"
+    );
+    assert!(
+        xml.contains(r#"dependencies="1""#),
+        "road.front depends on road_height"
+    );
+    assert!(
+        xml.contains(r#"dependencies="""#),
+        "most outputs have no direct feedthrough"
+    );
+    let p = parse(&xml);
+    assert_eq!(p.vars[0].attrs["name"], "road_height");
+    assert_eq!(p.vars[1].attrs["name"], "speed");
+}

@@ -43,7 +43,12 @@ fn declared_dependencies_are_the_observed_ones() {
                 assert!(declared || a == b, "{} changed with {input}", v.name);
                 continue;
             }
-            assert_eq!(declared, a != b, "{}: declared {declared}, before {b}, after {a} ({input})", v.name);
+            assert_eq!(
+                declared,
+                a != b,
+                "{}: declared {declared}, before {b}, after {a} ({input})",
+                v.name
+            );
         }
     }
 }

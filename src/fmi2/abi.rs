@@ -232,35 +232,35 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
-    _state: fmi2FMUstate,
-    _size: *mut usize,
+    state: fmi2FMUstate,
+    size: *mut usize,
 ) -> fmi2Status {
     with_instance(c, Call::FmuState, "fmi2SerializedFMUstateSize", |_| {
-        unsupported("serializing the FMU state")
+        serialized_size(state, size)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
-    _state: fmi2FMUstate,
-    _bytes: *mut fmi2Byte,
-    _size: usize,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
 ) -> fmi2Status {
     with_instance(c, Call::FmuState, "fmi2SerializeFMUstate", |_| {
-        unsupported("serializing the FMU state")
+        serialize_state(state, bytes, size)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
-    _bytes: *const fmi2Byte,
-    _size: usize,
-    _state: *mut fmi2FMUstate,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     with_instance(c, Call::FmuState, "fmi2DeSerializeFMUstate", |_| {
-        unsupported("deserializing the FMU state")
+        deserialize_state(bytes, size, state)
     })
 }
 

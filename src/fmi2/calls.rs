@@ -7,6 +7,7 @@ use super::guard::{slice, slice_mut, worst};
 use super::instance::{CallResult, Failure, Instance, Snapshot};
 use super::logging::Logger;
 use super::model_description::guid;
+use super::serialize::{deserialize, serialize};
 use super::variables::{Kind, Value};
 
 /// Marks FMU-state boxes handed to the master.
@@ -250,6 +251,78 @@ pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
     *slot = std::ptr::null_mut();
     Ok(fmi2OK)
 }
+
+/// fmi2SerializedFMUstateSize.
+///
+/// # Safety
+/// `size` must be a valid pointer; `state` null or a state from this FMU.
+pub unsafe fn serialized_size(state: fmi2FMUstate, size: *mut usize) -> CallResult {
+    let b = state_box(state)
+        .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
+    let size = size
+        .as_mut()
+        .ok_or_else(|| Failure::error("size pointer is NULL"))?;
+    *size = serialize(&b.snapshot).len();
+    Ok(fmi2OK)
+}
+
+/// fmi2SerializeFMUstate.
+///
+/// # Safety
+/// `bytes` must hold `size` bytes; `state` null or a state from this FMU.
+pub unsafe fn serialize_state(
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> CallResult {
+    let b = state_box(state)
+        .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
+    let data = serialize(&b.snapshot);
+    if size < data.len() {
+        return Err(Failure::error(format!(
+            "buffer of {size} bytes is too small for the state ({} bytes, see fmi2SerializedFMUstateSize)",
+            data.len()
+        )));
+    }
+    let out = slice_mut(bytes as *mut u8, data.len(), "serializedState")?;
+    out.copy_from_slice(&data);
+    Ok(fmi2OK)
+}
+
+/// fmi2DeSerializeFMUstate: a new state, or the given one overwritten.
+///
+/// # Safety
+/// `bytes` must hold `size` bytes; `state` must be a valid pointer to a state slot.
+pub unsafe fn deserialize_state(
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> CallResult {
+    let slot = state
+        .as_mut()
+        .ok_or_else(|| Failure::error("FMUstate pointer is NULL"))?;
+    if size > MAX_STATE_BYTES {
+        return Err(Failure::error(format!(
+            "{size} bytes is not a plausible serialized state"
+        )));
+    }
+    let data = slice(bytes as *const u8, size, "serializedState")?;
+    let snapshot = deserialize(data).map_err(Failure::error)?;
+    match state_box(*slot) {
+        Some(existing) => existing.snapshot = snapshot,
+        None if slot.is_null() => {
+            *slot = Box::into_raw(Box::new(StateBox {
+                magic: STATE_MAGIC,
+                snapshot,
+            })) as fmi2FMUstate
+        }
+        None => return Err(Failure::error("FMUstate is not a state of this FMU")),
+    }
+    Ok(fmi2OK)
+}
+
+/// Largest serialized state accepted (a default state is a few tens of kB).
+const MAX_STATE_BYTES: usize = 1 << 28;
 
 unsafe fn state_box<'a>(state: fmi2FMUstate) -> Option<&'a mut StateBox> {
     if state.is_null() || !(state as usize).is_multiple_of(std::mem::align_of::<StateBox>()) {

@@ -12,5 +12,6 @@ pub mod guard;
 pub mod instance;
 pub mod logging;
 pub mod model_description;
+pub mod serialize;
 pub mod state_machine;
 pub mod variables;

@@ -8,7 +8,7 @@ use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
 use super::logging::CATEGORIES;
-use super::variables::{Access, Value, UNITS, VARIABLES};
+use super::variables::{direct_dependencies, Access, Value, UNITS, VARIABLES};
 
 /// FMI model identifier (name of the shared library).
 pub const MODEL_IDENTIFIER: &str = "escooter";
@@ -62,7 +62,7 @@ fn render(guid: &str) -> String {
             ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
             ("canNotUseMemoryManagementFunctions", "true".into()),
             ("canGetAndSetFMUstate", "true".into()),
-            ("canSerializeFMUstate", "false".into()),
+            ("canSerializeFMUstate", "true".into()),
             ("providesDirectionalDerivative", "false".into()),
         ],
     )));
@@ -168,9 +168,13 @@ fn render(guid: &str) -> String {
     let outputs = index_of(|a| matches!(a, Access::Output(_)));
     write(Event::Start(BytesStart::new("Outputs")));
     for i in &outputs {
+        let deps: Vec<String> = direct_dependencies(&VARIABLES[i - 1])
+            .iter()
+            .map(|name| index_by_name(name).to_string())
+            .collect();
         write(Event::Empty(element(
             "Unknown",
-            &[("index", i.to_string())],
+            &[("index", i.to_string()), ("dependencies", deps.join(" "))],
         )));
     }
     write(Event::End(BytesEnd::new("Outputs")));

@@ -8,6 +8,8 @@
 //! communication points between grid points the `*_with_tail` methods add a not-yet-committed
 //! partial segment without changing the state.
 
+use super::snapshot::{Decoder, Encoder};
+
 /// Compensated (Neumaier) sum: the ride integrals add up to ~10^6 small positive terms.
 #[derive(Clone, Copy, Debug, Default)]
 struct CompensatedSum {
@@ -240,6 +242,53 @@ impl Channel {
         self.int2 = CompensatedSum::default();
         self.int4 = CompensatedSum::default();
         self.peak = 0.0;
+    }
+
+    /// Writes the accumulated state (everything but the grid and window, which come from the
+    /// parameters).
+    pub fn save(&self, e: &mut Encoder) {
+        e.f64s(&self.ring);
+        e.u64(self.pos as u64);
+        for x in [
+            self.win_sum,
+            self.cycle_sum,
+            self.max_win_sum,
+            self.last,
+            self.int2.sum,
+            self.int2.comp,
+            self.int4.sum,
+            self.int4.comp,
+            self.peak,
+        ] {
+            e.f64(x);
+        }
+        e.u64(self.samples);
+    }
+
+    /// Reads a state written by [`Channel::save`] for a channel of the same grid and window.
+    pub fn load(&mut self, d: &mut Decoder) -> Result<(), String> {
+        let ring = d.f64s(self.ring.len())?;
+        let pos = d.u64()? as usize;
+        if ring.len() != self.ring.len() || pos >= ring.len() {
+            return Err("FMU state: metrics window does not match solver.step".into());
+        }
+        self.ring = ring;
+        self.pos = pos;
+        self.win_sum = d.f64()?;
+        self.cycle_sum = d.f64()?;
+        self.max_win_sum = d.f64()?;
+        self.last = d.f64()?;
+        self.int2 = CompensatedSum {
+            sum: d.f64()?,
+            comp: d.f64()?,
+        };
+        self.int4 = CompensatedSum {
+            sum: d.f64()?,
+            comp: d.f64()?,
+        };
+        self.peak = d.f64()?;
+        self.samples = d.u64()?;
+        Ok(())
     }
 }
 

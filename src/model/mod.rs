@@ -13,6 +13,7 @@ pub mod plant;
 pub mod road;
 pub mod road_record;
 pub mod simulator;
+pub mod snapshot;
 pub mod step_matrices;
 pub mod weighting;
 

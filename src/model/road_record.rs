@@ -3,6 +3,11 @@
 
 use std::collections::VecDeque;
 
+use super::snapshot::{Decoder, Encoder};
+
+/// Longest record a saved state may hold (a wheelbase at one piece per nanosecond-scale step).
+const MAX_SAVED_PIECES: usize = 1 << 24;
+
 /// One piece of recorded road: from `start` on, `height + slope * (s - start)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Piece {
@@ -66,6 +71,33 @@ impl RoadRecord {
             return (piece.height, 0.0);
         }
         (piece.height + piece.slope * (s - piece.start), piece.slope)
+    }
+
+    /// Writes the record.
+    pub fn save(&self, e: &mut Encoder) {
+        e.u64(self.pieces.len() as u64);
+        for p in &self.pieces {
+            e.f64(p.start);
+            e.f64(p.height);
+            e.f64(p.slope);
+        }
+    }
+
+    /// Reads a record written by [`RoadRecord::save`].
+    pub fn load(d: &mut Decoder) -> Result<Self, String> {
+        let n = d.u64()? as usize;
+        if n == 0 || n > MAX_SAVED_PIECES {
+            return Err(format!("FMU state: implausible road record length {n}"));
+        }
+        let mut pieces = VecDeque::with_capacity(n);
+        for _ in 0..n {
+            pieces.push_back(Piece {
+                start: d.f64()?,
+                height: d.f64()?,
+                slope: d.f64()?,
+            });
+        }
+        Ok(RoadRecord { pieces })
     }
 
     /// Number of pieces held (bounded by the wheelbase over the recording interval).

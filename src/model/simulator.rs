@@ -9,6 +9,7 @@ use super::params::Params;
 use super::plant::Plant;
 use super::road::RoadProfile;
 use super::road_record::RoadRecord;
+use super::snapshot::{Decoder, Encoder};
 use super::step_matrices::{StepCache, HERMITE};
 
 /// Sub-steps per internal step while a tyre leaves or meets the road.
@@ -169,6 +170,66 @@ impl Simulator {
     /// Current contact mode.
     pub fn mode(&self) -> ContactMode {
         self.mode
+    }
+
+    /// Writes the dynamic state (everything not derived from the parameters).
+    pub fn save(&self, e: &mut Encoder) {
+        e.f64(self.start_time);
+        e.f64s(&self.x);
+        e.u8(self.mode.0);
+        save_time(e, self.now);
+        save_time(e, self.segment.at);
+        e.f64(self.segment.distance);
+        save_inputs(e, &self.segment.inputs);
+        let r = &self.road_now;
+        for v in [r.front, r.front_rate, r.rear, r.rear_rate] {
+            e.f64(v);
+        }
+        self.record.save(e);
+        for ch in &self.channels {
+            ch.save(e);
+        }
+    }
+
+    /// A ride with `params` continuing from a state written by [`Simulator::save`].
+    pub fn load(params: &Params, d: &mut Decoder) -> Result<Self, String> {
+        let start_time = d.f64()?;
+        let x = d.f64s(1 << 12)?;
+        let mode = ContactMode(d.u8()?);
+        let now = load_time(d)?;
+        let at = load_time(d)?;
+        let distance = d.f64()?;
+        let inputs = load_inputs(d)?;
+        let mut sim = Simulator::new(params, inputs, start_time)?;
+        let valid_time = |t: GridTime| t.frac.is_finite() && t.frac >= 0.0 && t.frac < params.step;
+        if x.len() != sim.x.len()
+            || mode.0 > 3
+            || !x.iter().all(|v| v.is_finite())
+            || !valid_time(now)
+            || !valid_time(at)
+            || at.n > now.n
+        {
+            return Err("FMU state does not fit this model's parameters".into());
+        }
+        sim.x = x;
+        sim.mode = mode;
+        sim.now = now;
+        sim.segment = Segment {
+            at,
+            distance,
+            inputs,
+        };
+        sim.road_now = RoadSample {
+            front: d.f64()?,
+            front_rate: d.f64()?,
+            rear: d.f64()?,
+            rear_rate: d.f64()?,
+        };
+        sim.record = RoadRecord::load(d)?;
+        for ch in &mut sim.channels {
+            ch.load(d)?;
+        }
+        Ok(sim)
     }
 
     /// Applies new inputs from now on; the instance is unchanged if they are invalid.
@@ -421,6 +482,37 @@ impl Simulator {
             }
         }
     }
+}
+
+fn save_time(e: &mut Encoder, t: GridTime) {
+    e.u64(t.n);
+    e.f64(t.frac);
+}
+
+fn load_time(d: &mut Decoder) -> Result<GridTime, String> {
+    Ok(GridTime {
+        n: d.u64()?,
+        frac: d.f64()?,
+    })
+}
+
+/// Writes inputs with their derivatives.
+pub fn save_inputs(e: &mut Encoder, i: &Inputs) {
+    for v in [i.road_height, i.speed, i.road_height_rate, i.speed_rate] {
+        e.f64(v);
+    }
+}
+
+/// Reads inputs written by [`save_inputs`].
+pub fn load_inputs(d: &mut Decoder) -> Result<Inputs, String> {
+    let i = Inputs {
+        road_height: d.f64()?,
+        speed: d.f64()?,
+        road_height_rate: d.f64()?,
+        speed_rate: d.f64()?,
+    };
+    check_inputs(&i)?;
+    Ok(i)
 }
 
 /// Rejects inputs the model cannot ride on.
