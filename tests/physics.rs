@@ -783,7 +783,8 @@ fn linear_model_off_grid_steps_agree_tightly() {
             "linear model, communication step {label} vs 1 ms: worst instantaneous {ei:.2e} of \
              r.m.s. ({ni}), worst accumulated {ea:.2e} relative ({na})"
         );
-        assert!(ei < 1e-6 && ea < 1e-6, "{label}: {ni} {ei}, {na} {ea}");
+        // SPEC asks 0.1 %; the cubic Hermite road error, O(step^4), is ~1e-6 at the 2 ms grid.
+        assert!(ei < 1e-5 && ea < 1e-5, "{label}: {ni} {ei}, {na} {ea}");
     }
 }
 

@@ -3,7 +3,7 @@
 use std::ffi::CStr;
 
 use super::ffi::*;
-use super::guard::{slice, slice_mut, worst};
+use super::guard::{out, slice, slice_mut, slice_mut_up_to, slice_up_to, worst};
 use super::instance::{CallResult, Failure, Instance, Snapshot};
 use super::logging::Logger;
 use super::model_description::guid;
@@ -13,7 +13,9 @@ use super::variables::{Kind, Value};
 /// Marks FMU-state boxes handed to the master.
 pub const STATE_MAGIC: u64 = 0x73_74_61_74_65_5f_65_73; // "state_es"
 
-/// An FMU state as handed to the master.
+/// An FMU state as handed to the master; `magic` leads so that checking a foreign pointer reads
+/// no more than its first word.
+#[repr(C)]
 pub struct StateBox {
     magic: u64,
     snapshot: Snapshot,
@@ -205,9 +207,7 @@ pub fn do_step(i: &mut Instance, current: f64, step: f64) -> CallResult {
 /// # Safety
 /// `state` must be a valid pointer to a state slot.
 pub unsafe fn get_state(i: &mut Instance, state: *mut fmi2FMUstate) -> CallResult {
-    let slot = state
-        .as_mut()
-        .ok_or_else(|| Failure::error("FMUstate pointer is NULL"))?;
+    let slot = out(state, "FMUstate pointer")?;
     let snapshot = i.snapshot();
     match state_box(*slot) {
         Some(existing) => existing.snapshot = snapshot,
@@ -238,9 +238,7 @@ pub unsafe fn set_state(i: &mut Instance, state: fmi2FMUstate) -> CallResult {
 /// # Safety
 /// `state` must be a valid pointer to a state slot.
 pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
-    let slot = state
-        .as_mut()
-        .ok_or_else(|| Failure::error("FMUstate pointer is NULL"))?;
+    let slot = out(state, "FMUstate pointer")?;
     if slot.is_null() {
         return Ok(fmi2OK);
     }
@@ -259,9 +257,7 @@ pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
 pub unsafe fn serialized_size(state: fmi2FMUstate, size: *mut usize) -> CallResult {
     let b = state_box(state)
         .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
-    let size = size
-        .as_mut()
-        .ok_or_else(|| Failure::error("size pointer is NULL"))?;
+    let size = out(size, "size pointer")?;
     *size = serialize(&b.snapshot).len();
     Ok(fmi2OK)
 }
@@ -284,8 +280,14 @@ pub unsafe fn serialize_state(
             data.len()
         )));
     }
-    let out = slice_mut(bytes as *mut u8, data.len(), "serializedState")?;
-    out.copy_from_slice(&data);
+    // States may exceed MAX_ARRAY (solver.step = 1e-5 keeps 4 x 1e5 window samples).
+    let buffer = slice_mut_up_to(
+        bytes as *mut u8,
+        data.len(),
+        MAX_STATE_BYTES,
+        "serializedState",
+    )?;
+    buffer.copy_from_slice(&data);
     Ok(fmi2OK)
 }
 
@@ -298,15 +300,8 @@ pub unsafe fn deserialize_state(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> CallResult {
-    let slot = state
-        .as_mut()
-        .ok_or_else(|| Failure::error("FMUstate pointer is NULL"))?;
-    if size > MAX_STATE_BYTES {
-        return Err(Failure::error(format!(
-            "{size} bytes is not a plausible serialized state"
-        )));
-    }
-    let data = slice(bytes as *const u8, size, "serializedState")?;
+    let slot = out(state, "FMUstate pointer")?;
+    let data = slice_up_to(bytes as *const u8, size, MAX_STATE_BYTES, "serializedState")?;
     let snapshot = deserialize(data).map_err(Failure::error)?;
     match state_box(*slot) {
         Some(existing) => existing.snapshot = snapshot,
@@ -328,8 +323,8 @@ unsafe fn state_box<'a>(state: fmi2FMUstate) -> Option<&'a mut StateBox> {
     if state.is_null() || !(state as usize).is_multiple_of(std::mem::align_of::<StateBox>()) {
         return None;
     }
-    let b = &mut *(state as *mut StateBox);
-    (b.magic == STATE_MAGIC).then_some(b)
+    let b = state as *mut StateBox;
+    (std::ptr::addr_of!((*b).magic).read() == STATE_MAGIC).then(|| &mut *b)
 }
 
 /// Capabilities this FMU declares false answer with a clear error.
@@ -344,9 +339,7 @@ pub fn unsupported(what: &str) -> CallResult {
 /// # Safety
 /// `value` must be a valid pointer.
 pub unsafe fn status<T>(value: *mut T, answer: Option<T>, kind: fmi2StatusKind) -> CallResult {
-    let value = value
-        .as_mut()
-        .ok_or_else(|| Failure::error("value pointer is NULL"))?;
+    let value = out(value, "value pointer")?;
     match answer {
         Some(a) => {
             *value = a;

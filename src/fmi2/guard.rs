@@ -17,8 +17,10 @@ pub unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Instance>()) {
         return None;
     }
-    let inst = &mut *(c as *mut Instance);
-    (inst.magic == INSTANCE_MAGIC).then_some(inst)
+    // Read only the leading magic word before trusting the memory as an Instance: a reference
+    // to foreign bytes would already be undefined behaviour.
+    let p = c as *mut Instance;
+    (std::ptr::addr_of!((*p).magic).read() == INSTANCE_MAGIC).then(|| &mut *p)
 }
 
 /// Runs `body` on the instance behind `c` if `call` is legal in its state.
@@ -87,10 +89,23 @@ pub fn panic_message(panic: &Box<dyn Any + Send>) -> String {
 /// # Safety
 /// `ptr` must point to at least `n` valid elements when it is not null.
 pub unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+    slice_up_to(ptr, n, MAX_ARRAY, what)
+}
+
+/// As [`slice`], with a bound of `max` elements instead of [`MAX_ARRAY`].
+///
+/// # Safety
+/// As for [`slice`].
+pub unsafe fn slice_up_to<'a, T>(
+    ptr: *const T,
+    n: usize,
+    max: usize,
+    what: &str,
+) -> Result<&'a [T], Failure> {
     if n == 0 {
         return Ok(&[]);
     }
-    check_array(ptr.is_null(), n, what)?;
+    check_array(ptr as usize, std::mem::align_of::<T>(), n, max, what)?;
     Ok(std::slice::from_raw_parts(ptr, n))
 }
 
@@ -99,25 +114,56 @@ pub unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T
 /// # Safety
 /// `ptr` must point to at least `n` valid elements when it is not null.
 pub unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+    slice_mut_up_to(ptr, n, MAX_ARRAY, what)
+}
+
+/// As [`slice_mut`], with a bound of `max` elements instead of [`MAX_ARRAY`].
+///
+/// # Safety
+/// As for [`slice_mut`].
+pub unsafe fn slice_mut_up_to<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    max: usize,
+    what: &str,
+) -> Result<&'a mut [T], Failure> {
     if n == 0 {
         return Ok(&mut []);
     }
-    check_array(ptr.is_null(), n, what)?;
+    check_array(ptr as usize, std::mem::align_of::<T>(), n, max, what)?;
     Ok(std::slice::from_raw_parts_mut(ptr, n))
+}
+
+/// The target of an out-pointer, refusing null and misaligned pointers.
+///
+/// # Safety
+/// `ptr` must be null or point to a writable `T` (alignment is checked here).
+pub unsafe fn out<'a, T>(ptr: *mut T, what: &str) -> Result<&'a mut T, Failure> {
+    if ptr.is_null() {
+        return Err(Failure::error(format!("{what} is NULL")));
+    }
+    check_array(ptr as usize, std::mem::align_of::<T>(), 1, 1, what)?;
+    Ok(&mut *ptr)
 }
 
 /// Longest array any call accepts; longer is taken as a corrupt length.
 pub const MAX_ARRAY: usize = 1 << 20;
 
-fn check_array(null: bool, n: usize, what: &str) -> Result<(), Failure> {
-    if null {
+fn check_array(addr: usize, align: usize, n: usize, max: usize, what: &str) -> Result<(), Failure> {
+    if addr == 0 {
         return Err(Failure::error(format!(
             "{what} is NULL but {n} elements were announced"
         )));
     }
-    if n > MAX_ARRAY {
+    // A misaligned pointer is a caller bug that Rust may not even read through.
+    if !addr.is_multiple_of(align) {
         return Err(Failure::error(format!(
-            "{what}: {n} elements is not a plausible length (at most {MAX_ARRAY})"
+            "{what} ({addr:#x}) is not aligned to {align} bytes"
+        )));
+    }
+    if n > max {
+        return Err(Failure::error(format!(
+            "{what}: {n} elements is not a plausible length (at most {max})"
         )));
     }
     Ok(())

@@ -55,8 +55,10 @@ pub struct Snapshot {
 /// Marks live instances so that a stale or foreign pointer is refused where it can be noticed.
 pub const INSTANCE_MAGIC: u64 = 0x65_73_63_6f_6f_74_65_72; // "escooter"
 
-/// An FMU instance.
+/// An FMU instance; `magic` leads so that checking a foreign pointer reads no more than its
+/// first word.
 #[derive(Debug)]
+#[repr(C)]
 pub struct Instance {
     /// [`INSTANCE_MAGIC`] while alive.
     pub magic: u64,
@@ -81,6 +83,10 @@ impl Snapshot {
 }
 
 const TIME_TOLERANCE: f64 = 1e-9;
+
+/// Most internal steps a ride may reach: beyond this the grid count loses the precision that
+/// snapping communication points to the grid needs, and a huge step would never end.
+pub const MAX_GRID_STEPS: f64 = 4_294_967_296.0; // 2^32, about 50 days at solver.step = 1 ms
 
 impl Instance {
     /// A new instance in the Instantiated state.
@@ -289,6 +295,13 @@ impl Instance {
                     "a step of {step} s from t = {now} s would pass the stop time {stop} s set in fmi2SetupExperiment"
                 )));
             }
+        }
+        let cells = (sim.elapsed() + step) / sim.params().step;
+        if cells > MAX_GRID_STEPS {
+            return Err(Failure::error(format!(
+                "a step of {step} s from t = {now} s would take the ride past {MAX_GRID_STEPS} internal steps of solver.step = {} s",
+                sim.params().step
+            )));
         }
         sim.advance(step).map_err(Failure::error)?;
         self.outputs = None;

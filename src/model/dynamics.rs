@@ -297,15 +297,39 @@ pub struct RoadSample {
     pub rear_rate: f64,
 }
 
-/// The coupled system: mechanics plus the four weighting filters of [`CHANNELS`], fed by the
-/// point accelerations, for one contact mode.
-pub fn coupled_system(p: &Params, mech: &Mechanics, mode: ContactMode) -> LinearSystem {
+/// Which generalised acceleration a weighting filter is fed with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FilterInput {
+    /// Body heave acceleration `dd z_body`.
+    Heave,
+    /// Body pitch acceleration `dd pitch`.
+    Pitch,
+}
+
+/// The weighting filters of the coupled state. Every point acceleration is a combination of
+/// heave and pitch accelerations (SPEC §1 point kinematics), and the filters are linear, so
+/// three filters give the weighted accelerations of every point:
+/// `W[a_z(P)] = Wk[ddz] + (x_P - x_cg) Wk[ddpitch]`, `W[a_x(P)] = -(z_P - z_cg) Wd[ddpitch]`.
+pub const FILTERS: [(Weighting, FilterInput); 3] = [
+    (Weighting::Wk, FilterInput::Heave),
+    (Weighting::Wk, FilterInput::Pitch),
+    (Weighting::Wd, FilterInput::Pitch),
+];
+
+/// Weights of the [`FILTERS`] outputs that make the weighted acceleration of `point` on `axis`.
+pub fn filter_weights(p: &Params, point: Point, axis: Axis) -> [f64; 3] {
+    match axis {
+        Axis::Z => [1.0, point.x - p.x_cg, 0.0],
+        Axis::X => [0.0, 0.0, -(point.z - p.z_cg)],
+    }
+}
+
+/// The coupled system: mechanics plus the weighting [`FILTERS`], fed by the generalised
+/// accelerations, for one contact mode.
+pub fn coupled_system(mech: &Mechanics, mode: ContactMode) -> LinearSystem {
     let m = mech.system(mode);
-    let filters: Vec<_> = CHANNELS
-        .iter()
-        .map(|&(site, axis)| (site, axis, state_space(axis.weighting())))
-        .collect();
-    let n = MECH + filters.iter().map(|f| f.2.a.nrows()).sum::<usize>();
+    let filters: Vec<_> = FILTERS.iter().map(|&(w, g)| (g, state_space(w))).collect();
+    let n = MECH + filters.iter().map(|f| f.1.a.nrows()).sum::<usize>();
     let mut sys = LinearSystem {
         a: DMatrix::zeros(n, n),
         b: DMatrix::zeros(n, 2),
@@ -317,26 +341,24 @@ pub fn coupled_system(p: &Params, mech: &Mechanics, mode: ContactMode) -> Linear
     sys.bd.rows_mut(0, MECH).copy_from(&m.bd);
     sys.bc.rows_mut(0, MECH).copy_from(&m.bc);
     let mut at = MECH;
-    for (site, axis, f) in &filters {
-        let point = match site {
-            Site::Feet => p.feet,
-            Site::Seat => p.seat,
+    for (g, f) in &filters {
+        // The acceleration rows of the mechanical system are its rows 3 (heave) and 4 (pitch).
+        let row = match g {
+            FilterInput::Heave => 3,
+            FilterInput::Pitch => 4,
         };
-        let row = mech.acceleration_row(mode, point, *axis);
         let k = f.a.nrows();
         sys.a.view_mut((at, at), (k, k)).copy_from(&f.a);
         sys.a
             .view_mut((at, 0), (k, MECH))
-            .copy_from(&(&f.b * row.c.transpose()));
-        for j in 0..2 {
-            sys.b
-                .view_mut((at, j), (k, 1))
-                .copy_from(&(&f.b * row.d[j]));
-            sys.bd
-                .view_mut((at, j), (k, 1))
-                .copy_from(&(&f.b * row.dd[j]));
-        }
-        sys.bc.rows_mut(at, k).copy_from(&(&f.b * row.dc));
+            .copy_from(&(&f.b * m.a.row(row)));
+        sys.b
+            .view_mut((at, 0), (k, 2))
+            .copy_from(&(&f.b * m.b.row(row)));
+        sys.bd
+            .view_mut((at, 0), (k, 2))
+            .copy_from(&(&f.b * m.bd.row(row)));
+        sys.bc.rows_mut(at, k).copy_from(&(&f.b * m.bc[row]));
         at += k;
     }
     sys

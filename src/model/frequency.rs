@@ -42,7 +42,7 @@ impl<'a> FrequencyModel<'a> {
     pub fn new(plant: &'a Plant) -> Self {
         FrequencyModel {
             plant,
-            sys: coupled_system(&plant.params, &plant.mech, ContactMode::BOTH),
+            sys: coupled_system(&plant.mech, ContactMode::BOTH),
         }
     }
 
@@ -139,12 +139,20 @@ impl Response<'_> {
     /// # Panics
     /// If `channel >= CHANNELS.len()`.
     pub fn weighted(&self, channel: usize) -> Complex<f64> {
-        let block = &self.plant.filters[channel];
-        block
-            .c
+        let weights = self.plant.channel_weights[channel];
+        self.plant
+            .filters
             .iter()
-            .zip(self.x.rows(block.start, block.c.len()).iter())
-            .map(|(c, x)| x * *c)
+            .zip(weights)
+            .map(|(block, w)| {
+                let y: Complex<f64> = block
+                    .c
+                    .iter()
+                    .zip(self.x.rows(block.start, block.c.len()).iter())
+                    .map(|(c, x)| x * *c)
+                    .sum();
+                y * w
+            })
             .sum()
     }
 

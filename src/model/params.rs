@@ -56,7 +56,7 @@ pub struct Params {
     pub health: HealthGuidance,
     /// Exposure duration for the health zone [s]; 0 means the elapsed ride time.
     pub health_exposure: f64,
-    /// Fixed internal time step [s], aligned to absolute time (default 1 ms).
+    /// Fixed internal time step [s], aligned to absolute time (default 2 ms).
     pub step: f64,
 }
 
@@ -83,7 +83,7 @@ impl Default for Params {
             road: RoadParams::default(),
             health: HealthGuidance::default(),
             health_exposure: 0.0,
-            step: 1e-3,
+            step: 2e-3,
         }
     }
 }

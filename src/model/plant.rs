@@ -3,7 +3,10 @@
 
 use nalgebra::DVector;
 
-use super::dynamics::{coupled_system, ContactMode, LinearSystem, Mechanics, CHANNELS, MECH};
+use super::dynamics::{
+    coupled_system, filter_weights, ContactMode, LinearSystem, Mechanics, Site, CHANNELS, FILTERS,
+    MECH,
+};
 use super::params::Params;
 use super::weighting::state_space;
 
@@ -32,8 +35,10 @@ pub struct Plant {
     pub mech: Mechanics,
     /// Coupled continuous systems, indexed by [`ContactMode`] bits.
     pub systems: Vec<LinearSystem>,
-    /// Filter blocks in [`CHANNELS`] order.
+    /// Filter blocks in [`FILTERS`] order.
     pub filters: Vec<FilterBlock>,
+    /// Per weighted channel ([`CHANNELS`] order), the weights of the filter outputs.
+    pub channel_weights: [[f64; 3]; 4],
 }
 
 impl Plant {
@@ -41,13 +46,13 @@ impl Plant {
     pub fn new(params: &Params) -> Self {
         let mech = Mechanics::new(params);
         let systems = (0..4)
-            .map(|m| coupled_system(params, &mech, ContactMode(m)))
+            .map(|m| coupled_system(&mech, ContactMode(m)))
             .collect();
         let mut start = MECH;
-        let filters = CHANNELS
+        let filters = FILTERS
             .iter()
-            .map(|(_, axis)| {
-                let ss = state_space(axis.weighting());
+            .map(|&(w, _)| {
+                let ss = state_space(w);
                 let block = FilterBlock {
                     start,
                     c: ss.c.iter().copied().collect(),
@@ -56,11 +61,19 @@ impl Plant {
                 block
             })
             .collect();
+        let channel_weights = CHANNELS.map(|(site, axis)| {
+            let point = match site {
+                Site::Feet => params.feet,
+                Site::Seat => params.seat,
+            };
+            filter_weights(params, point, axis)
+        });
         Plant {
             params: params.clone(),
             mech,
             systems,
             filters,
+            channel_weights,
         }
     }
 
@@ -71,15 +84,16 @@ impl Plant {
 
     /// The weighted accelerations of every channel from a coupled state.
     pub fn weighted(&self, x: &[f64]) -> [f64; 4] {
-        let mut out = [0.0; 4];
-        for (o, f) in out.iter_mut().zip(&self.filters) {
+        let mut filtered = [0.0; 3];
+        for (o, f) in filtered.iter_mut().zip(&self.filters) {
             *o =
                 f.c.iter()
                     .zip(&x[f.start..f.end()])
                     .map(|(c, x)| c * x)
                     .sum();
         }
-        out
+        self.channel_weights
+            .map(|w| w.iter().zip(&filtered).map(|(w, y)| w * y).sum())
     }
 
     /// The filter block holding state `row`, if any.

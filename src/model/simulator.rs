@@ -12,8 +12,9 @@ use super::road_record::RoadRecord;
 use super::snapshot::{Decoder, Encoder};
 use super::step_matrices::{StepCache, HERMITE};
 
-/// Sub-steps per internal step while a tyre leaves or meets the road.
-pub const SUBSTEPS: usize = 16;
+/// Halvings of a step while locating a tyre leaving or meeting the road: contact changes are
+/// resolved to `step / 2^MAX_BISECTIONS` (31 us at the default 2 ms step).
+pub const MAX_BISECTIONS: u32 = 6;
 /// ISO 2631-1 running r.m.s. window for the MTVV [s].
 pub const MTVV_WINDOW: f64 = 1.0;
 /// Communication points closer than this fraction of a step to a grid point are on it.
@@ -365,122 +366,60 @@ impl Simulator {
             let height = i.road_height + i.road_height_rate * tau;
             self.record.record(self.distance(), height, slope);
         }
-        let road_next = self.road_at(next);
-        let step = self.cache.full(&self.plant, self.mode);
-        step.apply(
-            &self.x,
-            &Self::hermite(&self.road_now, &road_next),
-            &mut self.scratch,
-        );
-        if self.contact_mode(&self.scratch, &road_next) != self.mode {
-            self.substeps(road_next);
-        } else {
-            std::mem::swap(&mut self.x, &mut self.scratch);
-        }
-        self.now = next;
-        self.road_now = road_next;
-        self.mode = self.contact_mode(&self.x, &self.road_now);
-        let aw = self.plant.weighted(&self.x);
-        for (ch, a) in self.channels.iter_mut().zip(aw) {
-            ch.push(a);
-        }
-        let rear = self.distance() - self.params().wheelbase;
-        self.record.forget_before(rear);
+        self.step_to(next);
     }
 
-    /// Redoes the current step in [`SUBSTEPS`] pieces, choosing the contact mode at each.
-    fn substeps(&mut self, road_end: RoadSample) {
-        let h = self.params().step / SUBSTEPS as f64;
-        let mut road_a = self.road_now;
-        for k in 1..=SUBSTEPS {
-            let road_b = if k == SUBSTEPS {
-                road_end
-            } else {
-                self.road_at(GridTime {
-                    n: self.now.n,
-                    frac: k as f64 * h,
-                })
-            };
-            let mode = self.contact_mode(&self.x, &road_a);
-            let step = self.cache.sub(&self.plant, mode, SUBSTEPS);
-            step.apply(&self.x, &Self::hermite(&road_a, &road_b), &mut self.scratch);
-            std::mem::swap(&mut self.x, &mut self.scratch);
-            road_a = road_b;
-        }
+    /// A step to `target`: within the current cell, or to the next grid point.
+    fn partial_step(&mut self, target: GridTime) {
+        self.step_to(target);
     }
 
-    /// Redoes a partial step in pieces ending on the absolute sub-grid `k*step/SUBSTEPS` of the
-    /// current cell, choosing the contact mode at the start of each piece (as `substeps` does).
-    fn partial_substeps(&mut self, target: GridTime, road_end: RoadSample) {
+    /// Advances from `now` to `target` (at most the end of the current cell), then records a
+    /// grid sample if `target` is a grid point.
+    fn step_to(&mut self, target: GridTime) {
         let h = self.params().step;
-        let hs = h / SUBSTEPS as f64;
         let end = if target.n == self.now.n {
             target.frac
         } else {
             h
         };
-        let mut a = self.now.frac;
-        let mut road_a = self.road_now;
-        for k in 1..=SUBSTEPS {
-            let grid = if k == SUBSTEPS { h } else { k as f64 * hs };
-            if grid - a <= GRID_SNAP * h {
-                continue;
-            }
-            let last = end - grid <= GRID_SNAP * h;
-            let (b, road_b) = if last {
-                (end, road_end)
-            } else {
-                let at = GridTime {
-                    n: self.now.n,
-                    frac: grid,
-                };
-                (grid, self.road_at(at))
-            };
-            let mode = self.contact_mode(&self.x, &road_a);
-            let step = if (b - a - hs).abs() <= GRID_SNAP * h {
-                self.cache.sub(&self.plant, mode, SUBSTEPS)
-            } else {
-                self.cache.partial(&self.plant, mode, b - a)
-            };
-            step.apply(&self.x, &Self::hermite(&road_a, &road_b), &mut self.scratch);
-            std::mem::swap(&mut self.x, &mut self.scratch);
-            a = b;
-            road_a = road_b;
-            if last {
-                break;
-            }
-        }
-    }
-
-    /// A step to `target` within the current cell or to the next grid point.
-    fn partial_step(&mut self, target: GridTime) {
-        let h = self.params().step;
-        let length = if target.n == self.now.n {
-            target.frac - self.now.frac
-        } else {
-            h - self.now.frac
-        };
-        let road_next = self.road_at(target);
-        let step = self.cache.partial(&self.plant, self.mode, length);
-        step.apply(
-            &self.x,
-            &Self::hermite(&self.road_now, &road_next),
-            &mut self.scratch,
-        );
-        if self.contact_mode(&self.scratch, &road_next) != self.mode {
-            self.partial_substeps(target, road_next);
-        } else {
-            std::mem::swap(&mut self.x, &mut self.scratch);
-        }
+        let road_end = self.road_at(target);
+        self.piece(self.now.frac, end, self.road_now, road_end, 0);
         self.now = target;
-        self.road_now = road_next;
+        self.road_now = road_end;
         self.mode = self.contact_mode(&self.x, &self.road_now);
         if target.frac == 0.0 {
             let aw = self.plant.weighted(&self.x);
             for (ch, a) in self.channels.iter_mut().zip(aw) {
                 ch.push(a);
             }
+            let rear = self.distance() - self.params().wheelbase;
+            self.record.forget_before(rear);
         }
+    }
+
+    /// Integrates the piece `[a, b]` of the current cell in the contact mode of its start; if a
+    /// tyre leaves or meets the road within it, bisects, down to `step / 2^MAX_BISECTIONS`.
+    fn piece(&mut self, a: f64, b: f64, road_a: RoadSample, road_b: RoadSample, depth: u32) {
+        let h = self.params().step;
+        let mode = self.contact_mode(&self.x, &road_a);
+        let step = if a == 0.0 && b == h {
+            self.cache.full(&self.plant, mode)
+        } else {
+            self.cache.partial(&self.plant, mode, b - a)
+        };
+        step.apply(&self.x, &Self::hermite(&road_a, &road_b), &mut self.scratch);
+        if depth == MAX_BISECTIONS || self.contact_mode(&self.scratch, &road_b) == mode {
+            std::mem::swap(&mut self.x, &mut self.scratch);
+            return;
+        }
+        let mid = 0.5 * (a + b);
+        let road_mid = self.road_at(GridTime {
+            n: self.now.n,
+            frac: mid,
+        });
+        self.piece(a, mid, road_a, road_mid, depth + 1);
+        self.piece(mid, b, road_mid, road_b, depth + 1);
     }
 }
 

@@ -1,4 +1,9 @@
-//! Discretised step matrices in a flat layout for the hot loop, and a per-instance cache of them.
+//! Discretised step matrices in a fixed, column-major layout for the hot loop, and a
+//! per-instance cache of them.
+//!
+//! The coupled transition matrix is block lower triangular: the mechanics evolve on their own,
+//! each weighting filter sees the mechanics and itself. Each block is stored on its own, padded
+//! to [`LANES`] rows, so every inner loop is a fixed-length `axpy` the compiler vectorises.
 
 use std::sync::Arc;
 
@@ -8,16 +13,29 @@ use super::plant::Plant;
 
 /// Number of Hermite road values per step: (height, rate) x (start, end) x (front, rear).
 pub const HERMITE: usize = 8;
+/// Rows of a filter block after padding (the largest weighting filter has 8 states).
+pub const LANES: usize = 8;
 
-/// `x(h) = phi x(0) + g hermite + gc`, stored row-major; `phi` is block lower triangular.
+type Column = [f64; LANES];
+
+/// One filter block's rows of the transition: from the mechanics, from itself, from the road.
+#[derive(Clone, Debug)]
+struct FilterStep {
+    start: usize,
+    len: usize,
+    from_mech: [Column; MECH],
+    from_self: [Column; LANES],
+    from_road: [Column; HERMITE],
+    constant: Column,
+}
+
+/// `x(h) = phi x(0) + g hermite + gc` for the coupled state.
 #[derive(Clone, Debug)]
 pub struct StepMatrices {
-    n: usize,
-    phi: Vec<f64>,
-    g: Vec<f64>,
-    gc: Vec<f64>,
-    /// Per row, the extra column range (the row's own filter block) beyond the mechanics.
-    own: Vec<(usize, usize)>,
+    mech_phi: [[f64; MECH]; MECH],
+    mech_g: [[f64; MECH]; HERMITE],
+    mech_c: [f64; MECH],
+    filters: Vec<FilterStep>,
 }
 
 impl StepMatrices {
@@ -25,77 +43,102 @@ impl StepMatrices {
     pub fn new(plant: &Plant, mode: ContactMode, h: f64) -> Self {
         let sys = &plant.systems[mode.0 as usize];
         let d = discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h);
-        let n = plant.states();
-        let mut phi = Vec::with_capacity(n * n);
-        let mut g = Vec::with_capacity(n * HERMITE);
-        for r in 0..n {
-            phi.extend(d.phi.row(r).iter());
-            // discretize() orders columns per input [u0, du0, u1, du1]; inputs front, rear.
-            g.extend(d.g.row(r).iter());
+        // discretize() orders the road columns per input [u0, du0, u1, du1], inputs front, rear,
+        // which is the order of the Hermite vector.
+        let mut m = StepMatrices {
+            mech_phi: [[0.0; MECH]; MECH],
+            mech_g: [[0.0; MECH]; HERMITE],
+            mech_c: [0.0; MECH],
+            filters: Vec::with_capacity(plant.filters.len()),
+        };
+        for r in 0..MECH {
+            for c in 0..MECH {
+                m.mech_phi[c][r] = d.phi[(r, c)];
+            }
+            for j in 0..HERMITE {
+                m.mech_g[j][r] = d.g[(r, j)];
+            }
+            m.mech_c[r] = d.gc[r];
         }
-        let own = (0..n)
-            .map(|r| {
-                plant
-                    .block_of(r)
-                    .map_or((0, 0), |block| (block.start, block.end()))
-            })
-            .collect();
-        StepMatrices {
-            n,
-            phi,
-            g,
-            gc: d.gc.iter().copied().collect(),
-            own,
+        for block in &plant.filters {
+            let (start, len) = (block.start, block.c.len());
+            assert!(len <= LANES, "filter blocks fit the padded layout");
+            let mut f = FilterStep {
+                start,
+                len,
+                from_mech: [[0.0; LANES]; MECH],
+                from_self: [[0.0; LANES]; LANES],
+                from_road: [[0.0; LANES]; HERMITE],
+                constant: [0.0; LANES],
+            };
+            for i in 0..len {
+                let r = start + i;
+                for c in 0..MECH {
+                    f.from_mech[c][i] = d.phi[(r, c)];
+                }
+                for c in 0..len {
+                    f.from_self[c][i] = d.phi[(r, start + c)];
+                }
+                for j in 0..HERMITE {
+                    f.from_road[j][i] = d.g[(r, j)];
+                }
+                f.constant[i] = d.gc[r];
+            }
+            m.filters.push(f);
         }
+        m
     }
 
     /// `out = phi x + g hermite + gc`, skipping the structurally zero blocks.
     pub fn apply(&self, x: &[f64], hermite: &[f64; HERMITE], out: &mut [f64]) {
-        let n = self.n;
-        for (r, o) in out.iter_mut().enumerate().take(n) {
-            let row = &self.phi[r * n..(r + 1) * n];
-            let mut acc = self.gc[r];
-            for c in 0..MECH {
-                acc += row[c] * x[c];
+        let mut mech = self.mech_c;
+        for (col, &xc) in self.mech_phi.iter().zip(&x[..MECH]) {
+            axpy(&mut mech, col, xc);
+        }
+        for (col, &u) in self.mech_g.iter().zip(hermite) {
+            axpy(&mut mech, col, u);
+        }
+        out[..MECH].copy_from_slice(&mech);
+        for f in &self.filters {
+            let mut acc = f.constant;
+            for (col, &xc) in f.from_mech.iter().zip(&x[..MECH]) {
+                axpy(&mut acc, col, xc);
             }
-            let (lo, hi) = self.own[r];
-            for c in lo..hi {
-                acc += row[c] * x[c];
+            for (col, &xc) in f.from_self.iter().zip(&x[f.start..f.start + f.len]) {
+                axpy(&mut acc, col, xc);
             }
-            let g = &self.g[r * HERMITE..(r + 1) * HERMITE];
-            for j in 0..HERMITE {
-                acc += g[j] * hermite[j];
+            for (col, &u) in f.from_road.iter().zip(hermite) {
+                axpy(&mut acc, col, u);
             }
-            *o = acc;
+            out[f.start..f.start + f.len].copy_from_slice(&acc[..f.len]);
         }
     }
 }
 
-/// Lazily built step matrices of one instance: the full step and the sub-step of every contact
-/// mode, and a few partial steps for communication points off the internal grid.
+#[inline(always)]
+fn axpy<const N: usize>(acc: &mut [f64; N], col: &[f64; N], x: f64) {
+    for (a, c) in acc.iter_mut().zip(col) {
+        *a += c * x;
+    }
+}
+
+/// Lazily built step matrices of one instance: the full step of every contact mode, and the
+/// partial steps of contact-change bisections and of communication points off the grid.
 #[derive(Clone, Debug, Default)]
 pub struct StepCache {
     full: [Option<Arc<StepMatrices>>; 4],
-    sub: [Option<Arc<StepMatrices>>; 4],
     partial: Vec<(ContactMode, u64, Arc<StepMatrices>)>,
 }
 
-/// Partial steps remembered; masters with a fixed off-grid step cycle through a few lengths.
-const PARTIAL_CACHE: usize = 8;
+/// Partial steps remembered: the bisection lengths of the four modes, and the few lengths a
+/// master with a fixed off-grid step cycles through.
+const PARTIAL_CACHE: usize = 48;
 
 impl StepCache {
     /// Matrices of a full internal step.
     pub fn full(&mut self, plant: &Plant, mode: ContactMode) -> Arc<StepMatrices> {
         let h = plant.params.step;
         self.full[mode.0 as usize]
-            .get_or_insert_with(|| Arc::new(StepMatrices::new(plant, mode, h)))
-            .clone()
-    }
-
-    /// Matrices of a sub-step (`step / substeps`), used while a tyre leaves or meets the road.
-    pub fn sub(&mut self, plant: &Plant, mode: ContactMode, substeps: usize) -> Arc<StepMatrices> {
-        let h = plant.params.step / substeps as f64;
-        self.sub[mode.0 as usize]
             .get_or_insert_with(|| Arc::new(StepMatrices::new(plant, mode, h)))
             .clone()
     }

@@ -247,6 +247,74 @@ def run_libcosim(fmu: Path, scenario: Scenario, names: Sequence[str]) -> Result:
     return to_result(times, names, rows)
 
 
+# --------------------------------------------------------------------------- (e) ecospy
+
+class EcosMaster:
+    """ecospy (Python binding of the Ecos co-simulation engine, libecosc) with our FMU as its
+    only model. Ecos is a fixed-step master: the step size is fixed when the simulation is
+    created, it never gives the FMU a stop time (fmi2SetupExperiment with stopTimeDefined =
+    false), and its clock is the running sum t += step. Values set with `set_real` & co. are
+    cached and written to the FMU right before its next fmi2DoStep (or, before `init()`,
+    inside initialization mode); values read come from a cache refreshed after every step."""
+
+    def __init__(self, fmu: Path, step: float, instance: str = "escooter"):
+        from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
+
+        EcosLib.set_log_level("warn")
+        self.instance = instance
+        self.types = variable_types(fmu)
+        with EcosSimulationStructure() as structure:
+            structure.add_model(instance, str(fmu))
+            self.sim = EcosSimulation(structure=structure, step_size=step)
+        self._set = {"Real": self.sim.set_real, "Integer": self.sim.set_integer,
+                     "Enumeration": self.sim.set_integer, "Boolean": self.sim.set_bool}
+        self._get = {"Real": self.sim.get_real, "Integer": self.sim.get_integer,
+                     "Enumeration": self.sim.get_integer, "Boolean": self.sim.get_bool}
+
+    def close(self) -> None:
+        self.sim.free()
+
+    def __enter__(self) -> "EcosMaster":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def ident(self, name: str) -> str:
+        return f"{self.instance}::{name}"
+
+    def set(self, values: Dict[str, object]) -> None:
+        for name, value in values.items():
+            kind = self.types[name]
+            cast = float if kind == "Real" else bool if kind == "Boolean" else int
+            self._set[kind](self.ident(name), cast(value))
+
+    def get(self, names: Sequence[str]) -> List[float]:
+        return [float(self._get[self.types[n]](self.ident(n))) for n in names]
+
+    def run(self, scenario: Scenario, names: Sequence[str]) -> Result:
+        """One ride: start values and the start-time inputs go in before `init()` (so in
+        initialization mode), then the inputs at t_n before each step from t_n."""
+        self.set({**scenario.start_values, **scenario.input_values(0.0)})
+        assert self.sim.init(), "ecospy: init failed"
+        times, rows = [self.sim.get_time()], [self.get(names)]
+        for n in range(scenario.n_steps):
+            if n > 0:
+                self.set(scenario.input_values(n * scenario.step))
+            times.append(self.sim.step())
+            rows.append(self.get(names))
+        self.sim.terminate()
+        return to_result(times, names, rows)
+
+    def reset(self) -> None:
+        self.sim.reset()
+
+
+def run_ecospy(fmu: Path, scenario: Scenario, names: Sequence[str]) -> Result:
+    with EcosMaster(fmu, scenario.step) as master:
+        return master.run(scenario, names)
+
+
 # --------------------------------------------------------------------------- (d) Rust fmi crate
 
 def fmi_master_binary() -> Path:

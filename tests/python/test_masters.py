@@ -1,4 +1,4 @@
-"""The same rides through four FMI 2.0 masters agree, and awkward master habits are handled."""
+"""The same rides through five FMI 2.0 masters agree, and awkward master habits are handled."""
 
 import itertools
 import math
@@ -8,11 +8,35 @@ import numpy as np
 import pytest
 
 import masters
-from masters import BUILTIN_ROAD, SCENARIOS, LowLevelMaster
+from masters import BUILTIN_ROAD, SCENARIOS, EcosMaster, LowLevelMaster
 
-MASTERS = ["simulate_fmu", "fmu2slave", "libcosim", "rust_fmi"]
+MASTERS = ["simulate_fmu", "fmu2slave", "libcosim", "rust_fmi", "ecospy"]
 # libcosim's observer only reports values after a step: it has no row at the start time
 FIRST_ROW = {"libcosim": 1}
+
+
+def time_tolerance(master, scenario) -> float:
+    """Ecos's clock is the running sum t += step: n roundings of at most half an ulp of
+    stop_time each (30 s, 3000 steps: < 1.1e-11 s; seen 1.9e-12 s). The others compute
+    n * step or count integer nanoseconds."""
+    if master == "ecospy":
+        return scenario.n_steps * np.finfo(float).eps * scenario.stop_time / 2
+    return 1e-12
+
+
+@pytest.fixture(scope="session")
+def ride(ride, fmu, outputs):
+    """conftest's ride(master, scenario) plus the ecospy master, each ride run once."""
+    cache = {}
+
+    def get(master, scenario):
+        if master != "ecospy":
+            return ride(master, scenario)
+        if scenario.name not in cache:
+            cache[scenario.name] = masters.run_ecospy(fmu, scenario, outputs)
+        return cache[scenario.name]
+
+    return get
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS, ids=lambda s: s.name)
@@ -20,7 +44,7 @@ FIRST_ROW = {"libcosim": 1}
 def test_master_reports_every_communication_point(ride, master, scenario):
     times = ride(master, scenario)["time"]
     expected = scenario.times()[FIRST_ROW.get(master, 0):]
-    np.testing.assert_allclose(times, expected, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(times, expected, rtol=0, atol=time_tolerance(master, scenario))
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS, ids=lambda s: s.name)
@@ -68,22 +92,37 @@ def test_comparison_detects_a_tiny_difference(ride, outputs):
 
 
 # --------------------------------------------------------------------------- master habits
+# Run through fmpy's FMU2Slave, and through ecospy where its API allows: ecospy never gives a
+# stop time and always sets the start-time inputs in initialization mode (values set before
+# init() are written there), so those habits are part of its every ride; it cannot read
+# outputs inside initialization mode (its Python listeners see steps only) nor take a last
+# step of another size (the step size is fixed when the simulation is created).
 
 def standard_run(fmu, outputs, scenario=BUILTIN_ROAD, **kwargs):
     with LowLevelMaster(fmu) as master:
         return master.run(scenario, outputs, **kwargs)
 
 
-def test_no_stop_time_gives_the_same_ride(ride, fmu, outputs):
-    without = standard_run(fmu, outputs, set_stop_time=False)
+def ecospy_run(fmu, outputs, scenario=BUILTIN_ROAD):
+    return masters.run_ecospy(fmu, scenario, outputs)
+
+
+@pytest.mark.parametrize("master", ["fmu2slave", "ecospy"])
+def test_no_stop_time_gives_the_same_ride(ride, fmu, outputs, master):
+    if master == "ecospy":
+        without = ecospy_run(fmu, outputs)  # fmi2SetupExperiment(stopTimeDefined = false)
+    else:
+        without = standard_run(fmu, outputs, set_stop_time=False)
     assert masters.mismatches(ride("fmu2slave", BUILTIN_ROAD), without, outputs) == []
 
 
-def test_step_of_stop_time_over_500(ride, fmu, outputs):
+@pytest.mark.parametrize("master", ["fmu2slave", "ecospy"])
+def test_step_of_stop_time_over_500(ride, fmu, outputs, master):
     """A coarse step (stop_time/500 = 60 ms) runs and tracks the 10 ms ride within 0.1 %
     of each output's range (SPEC §4: outputs independent of the communication step)."""
     coarse_scenario = replace(BUILTIN_ROAD, name="coarse", step=BUILTIN_ROAD.stop_time / 500)
-    coarse = standard_run(fmu, outputs, coarse_scenario)
+    run = ecospy_run if master == "ecospy" else standard_run
+    coarse = run(fmu, outputs, coarse_scenario)
     fine = ride("fmu2slave", BUILTIN_ROAD)
     assert len(coarse["time"]) == 501
     ic, i_f = masters.on_common_times(coarse, fine)
@@ -118,9 +157,16 @@ def test_tiny_extra_step_at_the_end(fmu, outputs):
     assert math.isclose(res["distance"][-1] - res["distance"][-2], speed * 1e-9, rel_tol=1e-4)
 
 
-def test_reset_then_run_again_is_identical(fmu, outputs):
-    with LowLevelMaster(fmu) as master:
-        first = master.run(masters.EXTERNAL_INPUTS, outputs)
-        master.reset()
-        second = master.run(masters.EXTERNAL_INPUTS, outputs)
+@pytest.mark.parametrize("master", ["fmu2slave", "ecospy"])
+def test_reset_then_run_again_is_identical(fmu, outputs, master):
+    """fmi2Reset after fmi2Terminate, then the same coupled ride again: bit for bit."""
+    if master == "ecospy":
+        opened = EcosMaster(fmu, masters.EXTERNAL_INPUTS.step)
+    else:
+        opened = LowLevelMaster(fmu)
+    with opened as m:
+        first = m.run(masters.EXTERNAL_INPUTS, outputs)
+        m.reset()
+        second = m.run(masters.EXTERNAL_INPUTS, outputs)
+    assert np.array_equal(first["time"], second["time"])
     assert [n for n in outputs if not np.array_equal(first[n], second[n])] == []

@@ -275,7 +275,12 @@ impl Table {
     pub(super) fn eval(&self, s: f64) -> (f64, f64) {
         // rem_euclid is exact; it may return `length` itself for tiny negative s, which lands
         // on the duplicated last node.
-        let r = s.rem_euclid(self.length);
+        // Within the first period (most rides) no reduction is needed; fmod costs ~60 cycles.
+        let r = if (0.0..self.length).contains(&s) {
+            s
+        } else {
+            s.rem_euclid(self.length)
+        };
         // Truncation is floor for x >= 0; NaN gives 0 and propagates through t.
         let j = ((r * self.inv_step) as usize).min(self.len() - 1);
         // The offset in the cell from r itself, not from r*inv_step - j, which would add a
