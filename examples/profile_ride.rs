@@ -1,15 +1,18 @@
-//! Rides 1000 simulated seconds for profiling (`perf record` or callgrind).
+//! Rides for profiling (`perf record` or callgrind): `profile_ride [seconds] [liftoff 0|1]`.
 use escooter::model::{Inputs, Params, Simulator};
 fn main() {
-    let seconds: f64 = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(1000.0);
+    let mut args = std::env::args().skip(1);
+    let seconds: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(1000.0);
+    let liftoff = args.next().map(|s| s != "0").unwrap_or(true);
     let inputs = Inputs {
         speed: 20.0 / 3.6,
         ..Default::default()
     };
-    let mut sim = Simulator::new(&Params::default(), inputs, 0.0).unwrap();
+    let params = Params {
+        tire_liftoff: liftoff,
+        ..Params::default()
+    };
+    let mut sim = Simulator::new(&params, inputs, 0.0).unwrap();
     let t = std::time::Instant::now();
     sim.advance(seconds).unwrap();
     let wall = t.elapsed().as_secs_f64();

@@ -6,4 +6,5 @@
 #![warn(missing_docs)]
 
 pub mod fmi2;
+pub mod kernel;
 pub mod model;

@@ -10,30 +10,6 @@
 
 use super::snapshot::{Decoder, Encoder};
 
-/// Compensated (Neumaier) sum: the ride integrals add up to ~10^6 small positive terms.
-#[derive(Clone, Copy, Debug, Default)]
-struct CompensatedSum {
-    sum: f64,
-    comp: f64,
-}
-
-impl CompensatedSum {
-    fn add(&mut self, x: f64) {
-        let t = self.sum + x;
-        // Recover the low-order bits lost by whichever operand is smaller.
-        if self.sum.abs() >= x.abs() {
-            self.comp += (self.sum - t) + x;
-        } else {
-            self.comp += (x - t) + self.sum;
-        }
-        self.sum = t;
-    }
-
-    fn value(&self) -> f64 {
-        self.sum + self.comp
-    }
-}
-
 /// Largest accepted ring buffer (`window / h` segments), to refuse absurd allocations.
 const MAX_WINDOW_SEGMENTS: f64 = 1e8;
 
@@ -59,8 +35,10 @@ pub struct Channel {
     max_win_sum: f64,
     samples: u64,
     last: f64,
-    int2: CompensatedSum,
-    int4: CompensatedSum,
+    /// Trapezoid integrals of a^2 and a^4. Plain sums: 10^7 positive terms lose at most
+    /// ~1e-9 relative, far below what the evaluation needs.
+    int2: f64,
+    int4: f64,
     peak: f64,
 }
 
@@ -96,8 +74,8 @@ impl Channel {
             max_win_sum: 0.0,
             samples: 0,
             last: 0.0,
-            int2: CompensatedSum::default(),
-            int4: CompensatedSum::default(),
+            int2: 0.0,
+            int4: 0.0,
             peak: 0.0,
         })
     }
@@ -108,11 +86,12 @@ impl Channel {
         if self.samples > 0 {
             let l2 = self.last * self.last;
             let s2 = 0.5 * self.h * (l2 + a2);
-            self.int2.add(s2);
-            self.int4.add(0.5 * self.h * (l2 * l2 + a2 * a2));
+            self.int2 += s2;
+            self.int4 += 0.5 * self.h * (l2 * l2 + a2 * a2);
 
-            let old = std::mem::replace(&mut self.ring[self.pos], s2);
-            self.win_sum += s2 - old;
+            let slot = &mut self.ring[self.pos];
+            self.win_sum += s2 - *slot;
+            *slot = s2;
             self.cycle_sum += s2;
             self.pos += 1;
             if self.pos == self.ring.len() {
@@ -121,9 +100,7 @@ impl Channel {
                 self.win_sum = self.cycle_sum;
                 self.cycle_sum = 0.0;
             }
-            if self.win_sum > self.max_win_sum {
-                self.max_win_sum = self.win_sum;
-            }
+            self.max_win_sum = self.max_win_sum.max(self.win_sum);
         }
         self.samples += 1;
         self.last = a_w;
@@ -159,7 +136,7 @@ impl Channel {
     pub fn rms(&self) -> f64 {
         let t = self.duration();
         if t > 0.0 {
-            (self.int2.value() / t).sqrt()
+            (self.int2 / t).sqrt()
         } else {
             0.0
         }
@@ -167,7 +144,7 @@ impl Channel {
 
     /// Vibration dose value `(integral a^4 dt)^(1/4)` [m/s^1.75]; 0 at duration 0.
     pub fn vdv(&self) -> f64 {
-        self.int4.value().max(0.0).sqrt().sqrt()
+        self.int4.max(0.0).sqrt().sqrt()
     }
 
     /// Running r.m.s. over the last window at the last grid time (see the type docs for
@@ -208,7 +185,7 @@ impl Channel {
         let (dt, i2, _) = self.tail(a_tail, dt);
         let t = self.duration() + dt;
         if t > 0.0 {
-            ((self.int2.value() + i2) / t).sqrt()
+            ((self.int2 + i2) / t).sqrt()
         } else {
             0.0
         }
@@ -217,7 +194,7 @@ impl Channel {
     /// [`Channel::vdv`] including the partial tail segment (state unchanged).
     pub fn vdv_with_tail(&self, a_tail: f64, dt: f64) -> f64 {
         let (_, _, i4) = self.tail(a_tail, dt);
-        (self.int4.value() + i4).max(0.0).sqrt().sqrt()
+        (self.int4 + i4).max(0.0).sqrt().sqrt()
     }
 
     /// [`Channel::peak`] including the tail value `|a_tail|`.
@@ -239,8 +216,8 @@ impl Channel {
         self.max_win_sum = 0.0;
         self.samples = 0;
         self.last = 0.0;
-        self.int2 = CompensatedSum::default();
-        self.int4 = CompensatedSum::default();
+        self.int2 = 0.0;
+        self.int4 = 0.0;
         self.peak = 0.0;
     }
 
@@ -254,10 +231,8 @@ impl Channel {
             self.cycle_sum,
             self.max_win_sum,
             self.last,
-            self.int2.sum,
-            self.int2.comp,
-            self.int4.sum,
-            self.int4.comp,
+            self.int2,
+            self.int4,
             self.peak,
         ] {
             e.f64(x);
@@ -278,14 +253,8 @@ impl Channel {
         self.cycle_sum = d.f64()?;
         self.max_win_sum = d.f64()?;
         self.last = d.f64()?;
-        self.int2 = CompensatedSum {
-            sum: d.f64()?,
-            comp: d.f64()?,
-        };
-        self.int4 = CompensatedSum {
-            sum: d.f64()?,
-            comp: d.f64()?,
-        };
+        self.int2 = d.f64()?;
+        self.int4 = d.f64()?;
         self.peak = d.f64()?;
         self.samples = d.u64()?;
         Ok(())

@@ -14,7 +14,6 @@ pub mod road;
 pub mod road_record;
 pub mod simulator;
 pub mod snapshot;
-pub mod step_matrices;
 pub mod weighting;
 
 pub use outputs::Outputs;

@@ -92,6 +92,11 @@ impl Plant {
                     .map(|(c, x)| c * x)
                     .sum();
         }
+        self.combine(filtered)
+    }
+
+    /// The weighted accelerations of every channel from the filter outputs.
+    pub fn combine(&self, filtered: [f64; 3]) -> [f64; 4] {
         self.channel_weights
             .map(|w| w.iter().zip(&filtered).map(|(w, y)| w * y).sum())
     }

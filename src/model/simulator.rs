@@ -10,7 +10,7 @@ use super::plant::Plant;
 use super::road::RoadProfile;
 use super::road_record::RoadRecord;
 use super::snapshot::{Decoder, Encoder};
-use super::step_matrices::{StepCache, HERMITE};
+use crate::kernel::step_matrices::{StepCache, HERMITE};
 
 /// Halvings of a step while locating a tyre leaving or meeting the road: contact changes are
 /// resolved to `step / 2^MAX_BISECTIONS` (31 us at the default 2 ms step).

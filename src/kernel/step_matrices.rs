@@ -7,9 +7,9 @@
 
 use std::sync::Arc;
 
-use super::discretize::discretize;
-use super::dynamics::{ContactMode, MECH};
-use super::plant::Plant;
+use crate::model::discretize::discretize;
+use crate::model::dynamics::{ContactMode, MECH};
+use crate::model::plant::Plant;
 
 /// Number of Hermite road values per step: (height, rate) x (start, end) x (front, rear).
 pub const HERMITE: usize = 8;
@@ -36,6 +36,8 @@ pub struct StepMatrices {
     mech_g: [[f64; MECH]; HERMITE],
     mech_c: [f64; MECH],
     filters: Vec<FilterStep>,
+    /// The CPU has 256-bit vectors (AVX2): run the same arithmetic on them.
+    wide: bool,
 }
 
 impl StepMatrices {
@@ -50,6 +52,7 @@ impl StepMatrices {
             mech_g: [[0.0; MECH]; HERMITE],
             mech_c: [0.0; MECH],
             filters: Vec::with_capacity(plant.filters.len()),
+            wide: wide_vectors(),
         };
         for r in 0..MECH {
             for c in 0..MECH {
@@ -91,27 +94,60 @@ impl StepMatrices {
 
     /// `out = phi x + g hermite + gc`, skipping the structurally zero blocks.
     pub fn apply(&self, x: &[f64], hermite: &[f64; HERMITE], out: &mut [f64]) {
-        let mut mech = self.mech_c;
-        for (col, &xc) in self.mech_phi.iter().zip(&x[..MECH]) {
-            axpy(&mut mech, col, xc);
+        #[cfg(target_arch = "x86_64")]
+        if self.wide {
+            // SAFETY: `wide` is set only when the CPU reports AVX2 (see `wide_vectors`).
+            return unsafe { apply_avx2(self, x, hermite, out) };
         }
-        for (col, &u) in self.mech_g.iter().zip(hermite) {
-            axpy(&mut mech, col, u);
+        apply_body(self, x, hermite, out)
+    }
+}
+
+/// True when the CPU has AVX2. The arithmetic is the same element-wise multiply and add in the
+/// same order (no fused multiply-add), so results are bit-identical with or without it.
+fn wide_vectors() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// [`apply_body`] compiled for 256-bit vectors.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn apply_avx2(m: &StepMatrices, x: &[f64], hermite: &[f64; HERMITE], out: &mut [f64]) {
+    apply_body(m, x, hermite, out)
+}
+
+#[inline(always)]
+fn apply_body(m: &StepMatrices, x: &[f64], hermite: &[f64; HERMITE], out: &mut [f64]) {
+    let mut mech = m.mech_c;
+    for (col, &xc) in m.mech_phi.iter().zip(&x[..MECH]) {
+        axpy(&mut mech, col, xc);
+    }
+    for (col, &u) in m.mech_g.iter().zip(hermite) {
+        axpy(&mut mech, col, u);
+    }
+    out[..MECH].copy_from_slice(&mech);
+    for f in &m.filters {
+        let mut acc = f.constant;
+        for (col, &xc) in f.from_mech.iter().zip(&x[..MECH]) {
+            axpy(&mut acc, col, xc);
         }
-        out[..MECH].copy_from_slice(&mech);
-        for f in &self.filters {
-            let mut acc = f.constant;
-            for (col, &xc) in f.from_mech.iter().zip(&x[..MECH]) {
-                axpy(&mut acc, col, xc);
-            }
-            for (col, &xc) in f.from_self.iter().zip(&x[f.start..f.start + f.len]) {
-                axpy(&mut acc, col, xc);
-            }
-            for (col, &u) in f.from_road.iter().zip(hermite) {
-                axpy(&mut acc, col, u);
-            }
-            out[f.start..f.start + f.len].copy_from_slice(&acc[..f.len]);
+        for (col, &xc) in f.from_self.iter().zip(&x[f.start..f.start + f.len]) {
+            axpy(&mut acc, col, xc);
         }
+        for (col, &u) in f.from_road.iter().zip(hermite) {
+            axpy(&mut acc, col, u);
+        }
+        out[f.start..f.start + f.len].copy_from_slice(&acc[..f.len]);
     }
 }
 
