@@ -197,3 +197,26 @@ impl StepCache {
         m
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Params;
+
+    /// The AVX2 build does the same multiplies and adds in the same order: identical bits.
+    #[test]
+    fn wide_and_portable_kernels_agree_to_the_bit() {
+        let plant = Plant::new(&Params::default());
+        let m = StepMatrices::new(&plant, ContactMode::BOTH, 2e-3);
+        let n = plant.states();
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.731).sin() * 1e-2).collect();
+        let u = [1e-3, -2e-2, 3e-3, 4e-2, -1e-3, 5e-3, 2e-3, -7e-3];
+        let mut portable = vec![0.0; n];
+        apply_body(&m, &x, &u, &mut portable);
+        let mut dispatched = vec![0.0; n];
+        m.apply(&x, &u, &mut dispatched);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&portable), bits(&dispatched), "wide = {}", m.wide);
+        assert!(portable.iter().any(|v| *v != 0.0));
+    }
+}
