@@ -168,7 +168,7 @@ pub struct StepCache {
 
 /// Partial steps remembered: the bisection lengths of the four modes, and the few lengths a
 /// master with a fixed off-grid step cycles through.
-const PARTIAL_CACHE: usize = 48;
+const PARTIAL_CACHE: usize = 64;
 
 impl StepCache {
     /// Matrices of a full internal step.
@@ -181,7 +181,9 @@ impl StepCache {
 
     /// Matrices of a step of arbitrary length `h`.
     pub fn partial(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> Arc<StepMatrices> {
-        let key = h.to_bits();
+        // Lengths that differ by rounding only (a bisected piece computed as b - a) share one
+        // entry: 2^-40 of a step is far below anything the matrices resolve.
+        let key = (h / plant.params.step * (1u64 << 40) as f64).round() as u64;
         if let Some((_, _, m)) = self
             .partial
             .iter()
