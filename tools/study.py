@@ -80,6 +80,18 @@ def choices(value: str, both: list) -> list:
     return both if value == "both" else [value]
 
 
+def fmu_info(fmu: Path) -> dict:
+    """What identifies the FMU the rides ran on (for the report)."""
+    import hashlib
+    from fmpy import read_model_description
+    md = read_model_description(str(fmu))
+    start = {v.name: v.start for v in md.modelVariables}
+    return {"path": str(fmu), "guid": md.guid,
+            "sha256": hashlib.sha256(Path(fmu).read_bytes()).hexdigest(),
+            "solver_step": float(start.get("solver.step") or "nan"),
+            "generation": md.generationDateAndTime or ""}
+
+
 def fit_all(df):
     """(study, index, group) -> Fit, for groups with enough rows to fit."""
     fits = {}
@@ -99,7 +111,8 @@ def fits_table(fits):
     for (study, index, group), f in fits.items():
         rows.append({"study": study, "index": index, "group": group, "n": f.n, **f.coef,
                      "r2": f.r2, "adj_r2": f.adj_r2})
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=["study", "index", "group", "n", "A", "B", "C", "D", "E",
+                                       "r2", "adj_r2"])
 
 
 def table12(df, fits):
@@ -177,6 +190,7 @@ def main(argv=None, client=None) -> int:
         print(f"study: {args.fmu} is missing: build it with tools/build-fmu", file=sys.stderr)
         return 1
     t_start = time.perf_counter()
+    info = fmu_info(args.fmu)
     amplitudes = choices(args.amplitude, ["iso", "paper"])
     liftoffs = [x == "on" for x in choices(args.liftoff, ["on", "off"])]
     studies = design.studies(amplitudes, liftoffs, args.seed, args.fifth_suspension, args.subset)
@@ -238,7 +252,9 @@ def main(argv=None, client=None) -> int:
     for frame, stem in ((cal_rigid, "calibration-rigid"), (seeds, "road-seeds")):
         if frame is not None:
             frame.to_csv(args.out / f"{stem}.csv", index=False)
-    return analyse(args, df, timings, cal, cal_rigid, seeds, nworkers, where, written, t_start)
+    (args.out / "fmu.json").write_text(__import__("json").dumps(info, indent=1))
+    return analyse(args, df, timings, cal, cal_rigid, seeds, nworkers, where, written, t_start,
+                   info)
 
 
 def report_only(args) -> int:
@@ -256,14 +272,19 @@ def report_only(args) -> int:
         return 1
     df["error"] = df["error"].fillna("")
     timings = load("timings")
+    if timings is None:
+        timings = pd.DataFrame(columns=["study", "rides", "wall_s", "ride_s", "failed"])
     nworkers = int(df["worker"].nunique())
     full = len(df) % 500 == 0 and args.subset is None
     args.subset = None if full else len(df)
+    info_path = args.out / "fmu.json"
+    info = __import__("json").loads(info_path.read_text()) if info_path.is_file() else {}
     return analyse(args, df, timings, load("calibration"), load("calibration-rigid"),
-                   load("road-seeds"), nworkers, "from saved results", [], t_start)
+                   load("road-seeds"), nworkers, "from saved results", [], t_start, info)
 
 
-def analyse(args, df, timings, cal, cal_rigid, seeds, nworkers, where, written, t_start) -> int:
+def analyse(args, df, timings, cal, cal_rigid, seeds, nworkers, where, written, t_start,
+            info) -> int:
     full = args.subset is None
     fits = fit_all(df)
     ft = fits_table(fits)
@@ -280,7 +301,7 @@ def analyse(args, df, timings, cal, cal_rigid, seeds, nworkers, where, written, 
                              calibration=cal, calibration_rigid=cal_rigid, seeds=seeds,
                              liftoff=liftoff_effect(df), fifth=args.fifth_suspension,
                              nworkers=nworkers, where=where, seed=args.seed, subset=args.subset,
-                             steps=args.steps)
+                             steps=args.steps, fmu=info)
         md = report.write(ctx, args.out, img_prefix="")
         written.append(md)
         docs = None if args.no_docs else (args.docs or (ROOT / "docs" if full else None))

@@ -73,7 +73,8 @@ def speed_curves(df, out: Path, liftoff: str = "off") -> str | None:
         ax.set_title(f"{group} tyre (tire.k {kw:.3g}, suspension.k {kfs:.3g} N/m)", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("comfort index [m/s²]")
-    axes[1].legend(fontsize=7, ncol=2, loc="lower right")
+    if axes[1].get_legend_handles_labels()[0]:
+        axes[1].legend(fontsize=7, ncol=2, loc="lower right")
     fig.suptitle(f"Comfort index vs speed (lift-off {liftoff}; solid: paper amplitudes, dashed: "
                  "iso; stars: paper Table 12 at 1.5 m/s²)", fontsize=10)
     name = f"speed-curves-liftoff-{liftoff}.png"
@@ -101,7 +102,8 @@ def stiffness(df, out: Path, study: str = "paper-liftoff-off", road: str = "AB")
         ax.set_xlabel(f"{x} [N/m]  ({fixed} = {value:.3g} N/m)")
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("comfort index [m/s²]")
-    axes[1].legend(fontsize=8)
+    if axes[1].get_legend_handles_labels()[0]:
+        axes[1].legend(fontsize=8)
     fig.suptitle(f"Stiffness trends, road {road}, {study}", fontsize=10)
     name = f"stiffness-{study}.png"
     fig.savefig(out / name, dpi=110)

@@ -37,6 +37,7 @@ class Context:
     seed: int
     subset: Optional[int]
     steps: int
+    fmu: Optional[Dict] = None
 
 
 def table(headers: List[str], rows: List[List[object]]) -> str:
@@ -46,11 +47,11 @@ def table(headers: List[str], rows: List[List[object]]) -> str:
 
 
 def sci(x: float) -> str:
-    """1.3e5-style numbers, as the paper writes them."""
-    m, e = f"{x:.3g}".split("e") if "e" in f"{x:.3g}" else (f"{x:.3g}", None)
-    if e is None:
-        return m
-    return f"{m}e{int(e)}"
+    """1.3e5-style numbers, as the paper writes them (plain for 0.01 <= |x| < 1000)."""
+    if x == 0 or 0.01 <= abs(x) < 1000:
+        return f"{x:.3g}"
+    m, e = f"{x:.2e}".split("e")
+    return f"{float(m):g}e{int(e)}"
 
 
 def g3(x) -> str:
@@ -124,9 +125,12 @@ def section_run(ctx) -> str:
         f"Each ride is {'one fmi2DoStep' if ctx.steps == 1 else f'{ctx.steps} fmi2DoSteps'} "
         "of the whole ride through fmpy's FMU2Slave API (parameters set in the Instantiated "
         "state, setupExperiment(0, T), initialization, doStep(0, T), outputs read, fmi2Reset): "
-        "the FMU evaluates ISO 2631-1 internally on its 1 ms grid, so one step gives the same "
-        "values as any finer communication step. Every worker process extracts the FMU once "
-        "and reuses one instance.",
+        f"the FMU evaluates ISO 2631-1 internally on its own grid (solver.step = "
+        f"{1000 * (ctx.fmu or {}).get('solver_step', float('nan')):g} ms, the FMU default), so "
+        "one step gives the same values as any finer communication step. Every worker process "
+        "extracts the FMU once and reuses one instance."
+        + (f" FMU: GUID `{ctx.fmu['guid']}`, sha256 `{ctx.fmu['sha256'][:16]}…`."
+           if ctx.fmu and ctx.fmu.get("guid") else ""),
         "",
         f"Runs on Dask: {ctx.nworkers} workers ({ctx.where}), machine: {os.cpu_count()} cores, "
         f"{platform.machine()}, Python {platform.python_version()}.{load}",
@@ -136,9 +140,18 @@ def section_run(ctx) -> str:
         "",
     ]
     if len(main) and full:
-        text += [f"**A 500-ride study takes {main['wall_s'].min():.1f}–{main['wall_s'].max():.1f} s "
-                 f"of wall time** on this machine ({ctx.nworkers} workers); the machine is shared "
-                 "with other builds, so the load average above matters.", ""]
+        lin = main[main["study"].str.endswith("liftoff-off")]
+        lo = main[main["study"].str.endswith("liftoff-on")]
+        if len(lin):
+            text += [f"**A 500-ride study with the linear tyre (the paper's model) takes "
+                     f"{lin['wall_s'].min():.1f}–{lin['wall_s'].max():.1f} s of wall time** on "
+                     f"this machine ({ctx.nworkers} workers)."]
+        if len(lo):
+            text += [f"With lift-off it takes {lo['wall_s'].min():.1f}–{lo['wall_s'].max():.1f} s: "
+                     "wherever a tyre leaves or meets the road within an internal step the FMU "
+                     "subdivides that step (README, 'What the FMU does'), and on rough roads at "
+                     "speed that happens often (section 4.5)."]
+        text += ["The machine is shared with other builds, so the load average above matters.", ""]
     return "\n".join(text)
 
 
@@ -274,7 +287,7 @@ def section_amplitude(ctx) -> List[str]:
     e_i = closeness(ctx, "iso-liftoff-off", "flexible", "model")
     if e_p is not None and e_i is not None and e_p < e_i:
         text += ["", "The paper's flexible-tyre speeds are matched far better with its own "
-                 "amplitudes: the evidence is that the paper simulated eq. 18 as printed. Its "
+                 "amplitudes, which suggests that the paper simulated eq. 18 as printed. Its "
                  "speed limits therefore hold for roads 2.5 times smoother than the ISO class "
                  "names say; on roads of the named ISO classes the same comfort index is reached "
                  f"at speeds about (2.5)^(−1/B) ≈ {SQRT_2PI ** (-1 / flex_B(ctx)):.2f} times "
@@ -311,16 +324,17 @@ def section_speed(ctx) -> List[str]:
         text += [f"Road AB, reference flexible tyre ({study}): comfort index {vals} m/s²."]
         if dips:
             v = dips[0]
-            nulls = ", ".join(f"{x:.2f}" for x in modes.wheelbase_nulls(v, f_max=12))
+            nulls = modes.wheelbase_nulls(v, f_max=12)
+            null, mode = min(((n, m) for n in nulls for m in f[:2]), key=lambda p: abs(p[0] - p[1]))
             text += ["", f"The index falls between {v - 5:g} and {v:g} km/h. The model's body "
                      f"modes are at {f[0]:.2f} and {f[1]:.2f} Hz (front wheel {f[2]:.0f} Hz; "
                      "undamped, SPEC §1 equations at the defaults), inside the flat part of Wk "
-                     f"(4–12.5 Hz); at {v:g} km/h the rear wheel meets the front wheel's road in "
-                     f"antiphase at {nulls} Hz (f = (2n+1)·v / 2·wheelbase), so heave input "
-                     "cancels near the first body mode. A power law in v cannot follow this: "
-                     "the *model* and *raw* columns of Table 12 differ where a crossing falls "
-                     "near such a dip (AB and BC here), and the points off the line in Fig. 5 "
-                     "include these speeds."]
+                     f"(4–12.5 Hz). At {v:g} km/h the rear wheel meets the front wheel's road in "
+                     "antiphase at " + ", ".join(f"{x:.2f}" for x in nulls) + " Hz (f = "
+                     "(2n+1)·v / 2·wheelbase), where the heave input cancels; the null at "
+                     f"{null:.2f} Hz lies {abs(null - mode):.2f} Hz from the body mode at "
+                     f"{mode:.2f} Hz. A power law in v cannot follow such a dip: the *model* "
+                     "and *raw* columns of Table 12 differ where a crossing falls near it."]
         else:
             text += ["", "The curve is monotonic here; the power law in v fits it."]
     return text + [""]
@@ -448,8 +462,10 @@ def section_seeds(ctx, img) -> List[str]:
     from .regression import crossing_speed
     text += ["The paper rides one 1 km profile per class, as we do. We re-rode road AB (paper "
              "amplitudes, reference tyre and suspension) with road.seed 1…8:", ""]
-    rows = []
+    rows, comfort_spread = [], {}
     for lo, g in s.groupby("liftoff", sort=False):
+        comfort_spread[lo] = g.groupby("speed_kmh")["comfort.index"].agg(
+            lambda x: x.max() / x.min() - 1).max()
         cross = [crossing_speed(x["speed_kmh"], x["comfort.index"], calibration.LEVEL)
                  for _, x in g.groupby("seed")]
         for col in ("comfort.index", "feet.mtvv_z", "feet.crest_z"):
@@ -463,7 +479,10 @@ def section_seeds(ctx, img) -> List[str]:
              "so for the linear tyre the r.m.s. values, and so both indices, hardly depend on "
              "the phases (Parseval; only the start transient does): the road realisation does "
              "not explain differences from the paper's Table 12. Peak-based values (MTVV, crest "
-             "factor) do depend on it, and so, with lift-off, does everything."]
+             "factor) do depend on it."
+             + (f" With lift-off, where the response is no longer linear, the comfort index "
+                f"varies by up to {100 * comfort_spread['on']:.1f} % across the seeds on this road."
+                if "on" in comfort_spread else "")]
     if (ctx_out(ctx) / "road-seeds.png").exists():
         text += ["", f"![Road seeds]({img}road-seeds.png)"]
     return text + [""]
@@ -499,7 +518,7 @@ def section_calibration(ctx, img) -> List[str]:
                 rows.append([conv, how, label, f"{r['I_pitch']:g}", f"{r['alpha0_deg']:g}"]
                             + [f"{r[f'{conv}:{how}:{x}']:.1f}" for x in ROADS4]
                             + [f"{r[f'{conv}:{how}:sse']:.3f}",
-                               f"{100 * (math.exp(math.sqrt(r[f'{conv}:{how}:sse'] / 4)) - 1):.0f} %"])
+                               f"{100 * (math.exp(math.sqrt(r[f'{conv}:{how}:sse'] / 4)) - 1):.1f} %"])
     text += ["", table(["amplitudes", "speeds", "point", "I_pitch", "alpha0 [°]", "AB", "BC",
                         "CD", "DE", "Σ log²", "r.m.s. error"],
                        rows + [["", "", "**paper**", "", "", "20", "14", "10", "7", "", ""]]), ""]
@@ -533,21 +552,34 @@ def section_calibration(ctx, img) -> List[str]:
     paper = [calibration.PAPER_TABLE12["flexible"][x] for x in ROADS4]
     slope = np.polyfit(np.log([design.ROADS[x] / 1e-6 for x in ROADS4]), np.log(paper), 1)[0]
     iso_best = calibration.best(cal, "iso", "model")
-    text += ["", f"**Verdict.** With paper amplitudes the flexible-tyre speeds of Table 12 are "
-             f"matched to {rms(bm):.0f} % r.m.s. at I_pitch = {bm['I_pitch']:g} kg m² (model "
-             f"speeds), against {rms(d):.0f} % at the assumed 17.2 kg m² / 15°. That is a fit, "
-             "not a confirmation: the paper's four speeds lie on one power law, v ∝ "
-             f"R^{slope:.3f} (as speeds solved from a fitted eq. 20 must, −C/B with C = ½ gives "
-             f"B ≈ {-0.5 / slope:.2f}), so they carry two numbers — a level and the speed "
-             "exponent B — and two free parameters can match two numbers. The calibration "
-             f"does not identify them: alpha0 changes the objective by at most {alpha_span:.3f}, "
-             f"the raw-speed objective prefers I_pitch = {br['I_pitch']:g} kg m² instead "
-             f"({rms(br, how='raw'):.0f} % r.m.s.; {rms(d, how='raw'):.0f} % at the assumed "
-             f"values), and {bm['I_pitch']:g} kg m² for rider + frame is below our estimate for "
-             "the rider alone (12 kg m²). We therefore keep the documented estimates as the "
-             "FMU's defaults. With iso amplitudes the best point still misses by "
-             f"{rms(iso_best, 'iso'):.0f} % r.m.s.: no values of the two unknowns reproduce the "
-             "paper with ISO 8608 amplitudes."]
+    per_i = cal.groupby("I_pitch")["paper:model:sse"].min()
+    good = [i for i, v in per_i.items() if 100 * (math.exp(math.sqrt(v / 4)) - 1) < 2.0]
+    grid_i = sorted(per_i.index)
+    pos = [grid_i.index(i) for i in good]
+    if good and pos == list(range(pos[0], pos[0] + len(pos))) and len(good) > 1:
+        valley = f"every I_pitch from {min(good):g} to {max(good):g} kg m² stays below 2 %"
+    elif good:
+        valley = "I_pitch = " + ", ".join(f"{i:g}" for i in good) + " kg m² stay below 2 %"
+    else:
+        valley = "no grid point comes within 2 %"
+    text += ["", f"**Verdict.** With paper amplitudes the flexible-tyre speeds of Table 12 (from "
+             f"the fitted model) are matched to {rms(d):.1f} % r.m.s. at the assumed 17.2 kg m² "
+             f"/ 15° and to {rms(bm):.1f} % at the grid's best point, I_pitch = "
+             f"{bm['I_pitch']:g} kg m² / alpha0 = {bm['alpha0_deg']:g}°; {valley}, and alpha0 "
+             f"moves the objective by at most {alpha_span:.3f}. So the row does not identify the "
+             "two unknowns. It cannot: the paper's four speeds lie on one power law, v ∝ "
+             f"R^{slope:.3f} (as speeds solved from a fitted eq. 20 must: −C/B with C = ½ gives "
+             f"B ≈ {-0.5 / slope:.2f}), so they carry two numbers, a level and the speed exponent, "
+             "and our model gives both for a wide range of I_pitch. The raw-speed objective, "
+             f"which sees the dip of section 4.2, prefers I_pitch = {br['I_pitch']:g} kg m² / "
+             f"{br['alpha0_deg']:g}° ({rms(br, how='raw'):.0f} % r.m.s.; "
+             f"{rms(d, how='raw'):.0f} % at the assumed values)"
+             + (f", and the model objective's formal best, {bm['I_pitch']:g} kg m² for rider + "
+                "frame, is below our estimate for the rider alone (12 kg m²)"
+                if bm["I_pitch"] < 12 else "")
+             + ". We keep the documented estimates as the FMU's defaults. With iso amplitudes "
+             f"the best point still misses by {rms(iso_best, 'iso'):.0f} % r.m.s.: no values of "
+             "the two unknowns reproduce the paper with ISO 8608 amplitudes."]
     if cr is not None and len(cr):
         worse = []
         for _, r in cr.iterrows():
@@ -555,10 +587,12 @@ def section_calibration(ctx, img) -> List[str]:
             if f is not None:
                 worse.append(all(r[f"paper:model:{x}"] < f[f"paper:model:{x}"] for x in ROADS4))
         if worse and not any(worse):
-            text += ["", "At none of the checked points is the rigid tyre less comfortable than "
-                     "the flexible one, as the paper's Table 12 has it: calibrating these two "
-                     "parameters does not remove that difference (section 4.3), and no values "
-                     "of them reproduce the paper's rigid-tyre row."]
+            dev = max(cr[f"paper:model:{x}"].max() / cr[f"paper:model:{x}"].min() - 1
+                      for x in ROADS4)
+            text += ["", f"At none of the {len(worse)} checked points is the rigid tyre less "
+                     "comfortable than the flexible one, as the paper's Table 12 has it, and its "
+                     f"speeds move by at most {100 * dev:.0f} % between them: calibrating these "
+                     "two parameters does not remove that difference (section 4.3)."]
         elif worse:
             text += ["", f"At {sum(worse)} of the {len(worse)} checked points the rigid tyre is less "
                      "comfortable than the flexible one on every road, as in the paper."]
@@ -585,9 +619,14 @@ def summary(ctx) -> List[str]:
     tm = ctx.timings
     main = tm[tm["study"] != "calibration"]
     if len(main):
-        out.append(f"- {int(main['rides'].sum())} rides in {len(main)} studies; a 500-ride study took "
-                   f"{main['wall_s'].min():.1f}–{main['wall_s'].max():.1f} s on {ctx.nworkers} Dask "
-                   "workers (one fmi2DoStep per ride).")
+        parts = []
+        for lo, label in (("off", "linear tyre (the paper's model)"), ("on", "with lift-off")):
+            m = main[main["study"].str.endswith(f"liftoff-{lo}")]
+            if len(m):
+                parts.append(f"{label} {m['wall_s'].min():.1f}–{m['wall_s'].max():.1f} s")
+        out.append(f"- {int(main['rides'].sum())} rides in {len(main)} studies on {ctx.nworkers} "
+                   "Dask workers, one fmi2DoStep per ride; wall time of a 500-ride study: "
+                   + "; ".join(parts) + " (section 1).")
     out.append(f"- Fifth suspension level (not named by the paper): {sci(ctx.fifth)} N/m.")
     ft = ctx.fits_table
     if ft is not None and len(ft):
@@ -620,10 +659,13 @@ def summary(ctx) -> List[str]:
     if ctx.calibration is not None and len(ctx.calibration):
         b = calibration.best(ctx.calibration, "paper", "model")
         rms = 100 * (math.exp(math.sqrt(b["paper:model:sse"] / 4)) - 1)
-        out.append(f"- Calibration of body.I_pitch / fork.alpha0 against the flexible row: best "
-                   f"{b['I_pitch']:g} kg m² / {b['alpha0_deg']:g}° ({rms:.0f} % r.m.s.; assumed "
-                   "17.2 / 15), but the unknowns are not identified and the rigid row stays "
-                   "unreproduced (section 4.7); the defaults are kept.")
+        d = calibration.at(ctx.calibration, design.I_PITCH_DEFAULT, design.ALPHA0_DEFAULT_DEG)
+        rms_d = (100 * (math.exp(math.sqrt(d["paper:model:sse"] / 4)) - 1)) if d is not None else math.nan
+        out.append(f"- Calibration of body.I_pitch / fork.alpha0 against the flexible row: "
+                   f"{rms_d:.1f} % r.m.s. at the assumed 17.2 kg m² / 15°, {rms:.1f} % at the best "
+                   f"grid point {b['I_pitch']:g} kg m² / {b['alpha0_deg']:g}°; the unknowns are not "
+                   "identified and the rigid row stays unreproduced (section 4.7), so the "
+                   "defaults are kept.")
     return out + [""]
 
 
@@ -656,8 +698,8 @@ def write(ctx: Context, out: Path, img_prefix: str = "", name: str = "report.md"
     parts += section_other()
     parts += ["## 5. Files", "",
               "In the output folder (`out/study` by default): `results.csv` / `results.parquet` "
-              "(one row per ride: every parameter set, every output and calculated parameter "
-              "of the FMU at the end of the ride, timings, worker), `fits.csv`, `table12.csv`, "
+              "(one row per ride: the design's columns, then every parameter, calculated parameter "
+              "and output of the FMU read back at the end of the ride, timings, worker), `fits.csv`, `table12.csv`, "
               "`calibration.csv`, `timings.csv`, this report and its PNGs.", ""]
     path = out / name
     path.write_text("\n".join(parts))

@@ -1,8 +1,9 @@
 """Rides on Dask workers through fmpy's low-level FMU2Slave API.
 
 Each worker process extracts the FMU once (it receives the archive's bytes, scattered by the
-client, so workers on other machines need no copy of the project: only fmpy and numpy), makes
-one FMU2Slave instance per thread and reuses it for every ride with fmi2Reset:
+client; this package is uploaded with Client.upload_file, so workers on other machines need no
+copy of the project: only fmpy, numpy and dask), makes one FMU2Slave instance per thread and
+reuses it for every ride with fmi2Reset:
 
     set parameters (Instantiated) -> setupExperiment(0, T) -> enter/exit initialization
     -> doStep(0, T) (or a few long steps) -> read every output -> reset
@@ -30,8 +31,8 @@ _CACHE = "_escooter_study_worker_cache"  # a process-wide home for the cache (se
 # --------------------------------------------------------------------------- worker side
 
 def _cache() -> types.ModuleType:
-    """Per-process cache kept in sys.modules: it survives this module being shipped to the
-    workers by value (cloudpickle), which rebuilds the module's globals for each function."""
+    """Per-process cache kept in sys.modules: it survives this module being re-imported (an
+    upload_file of a new copy reloads it)."""
     mod = sys.modules.get(_CACHE)
     if mod is None:
         mod = types.ModuleType(_CACHE)
@@ -70,7 +71,7 @@ def _slave(sha: str, blob: bytes) -> Dict[str, object]:
         slave.instantiate(loggingOn=False)
         variables = {v.name: v for v in md.modelVariables}
         read = [v for v in md.modelVariables
-                if v.causality in ("output", "calculatedParameter")]
+                if v.causality in ("parameter", "calculatedParameter", "output")]
         entry = {
             "slave": slave,
             "vars": variables,
@@ -95,7 +96,7 @@ def _drop(sha: str) -> None:
 def ride_on_worker(blob: bytes, sha: str, params: Dict[str, object], stop_time: float,
                    steps: int = 1) -> Dict[str, object]:
     """One ride: start values `params`, stop time `stop_time`, `steps` equal doSteps; returns
-    every output and calculated parameter at the end, plus timing and the worker's name."""
+    every parameter, calculated parameter and output at the end, plus timing and the worker."""
     t0 = time.perf_counter()
     entry = _slave(sha, blob)
     slave, variables = entry["slave"], entry["vars"]
@@ -166,20 +167,34 @@ def fmu_payload(fmu: Path) -> Tuple[bytes, str]:
     return blob, hashlib.sha256(blob).hexdigest()
 
 
-def _ship_by_value() -> None:
-    """Send this module's code with the tasks, so remote workers need not import it."""
-    import cloudpickle
+def ship_code(client) -> None:
+    """Upload this package (as a zip) to the scheduler and every worker, present and future:
+    the scheduler unpickles the task graph, which names study_lib.runner.ride_on_worker, so
+    machines without a copy of the project can run the rides (they need fmpy and numpy)."""
+    import zipfile
+    from distributed import Scheduler
+    address = client.scheduler.address
+    if any(getattr(s, "address", None) == address for s in list(Scheduler._instances)):
+        return  # the scheduler runs in this process (a local cluster): nothing to ship, and
+        # its upload would put a temporary zip first on this process's sys.path
+    package = Path(__file__).resolve().parent
+    tmp = Path(tempfile.mkdtemp(prefix="escooter-study-code-"))
+    archive = tmp / f"{package.name}.zip"
+    with zipfile.ZipFile(archive, "w") as z:
+        for py in sorted(package.glob("*.py")):
+            z.write(py, f"{package.name}/{py.name}")
     try:
-        cloudpickle.register_pickle_by_value(sys.modules[__name__])
-    except ValueError:  # already registered
-        pass
+        client.upload_file(str(archive), load=True)
+    finally:
+        import shutil
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 class Runner:
     """Submits rides to a Dask client; the FMU is scattered to every worker once."""
 
     def __init__(self, client, fmu: Path, steps: int = 1, progress: bool = True):
-        _ship_by_value()
+        ship_code(client)
         self.client = client
         self.steps = int(steps)
         self.progress = progress

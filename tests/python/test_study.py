@@ -1,0 +1,152 @@
+"""tools/study: the paper's study through fmpy's FMU2Slave on Dask, on a small subset.
+
+One 2-worker local Dask cluster over loopback for the module; 8 rides of the design through the
+study's command line (as a remote scheduler address), 8 more to check that the linear tyre is
+linear, and the regression on synthetic data with known coefficients."""
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+TOOLS = Path(__file__).resolve().parents[2] / "tools"
+sys.path.insert(0, str(TOOLS))
+
+import study  # noqa: E402
+from study_lib import design, regression  # noqa: E402
+from study_lib.runner import Runner  # noqa: E402
+
+RMS_OUTPUTS = [f"{p}.{q}" for p in ("feet", "seat")
+               for q in ("awz_rms", "awx_rms", "a_v", "vdv_z", "vdv_x", "mtvv_z", "mtvv_x")]
+RMS_OUTPUTS += ["comfort.index", "health.index"]
+COLUMNS = ["study", "amplitude", "liftoff", "group", "road", "speed_kmh", "R", "kw_1e5", "kfs_1e5",
+           "stop_time", "speed", "road.phi0", "road.amplitude", "road.seed", "tire.k",
+           "suspension.k", "tire.liftoff", "comfort.category", "health.zone", "feet.crest_z",
+           "distance", "suspension.d", "body.I_pitch", "fork.alpha0", "frame.mass", "worker",
+           "ride_seconds", "error", *RMS_OUTPUTS]
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    from dask.distributed import LocalCluster
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as c:
+        yield c
+
+
+@pytest.fixture(scope="module")
+def subset(cluster, fmu, tmp_path_factory):
+    out = tmp_path_factory.mktemp("study")
+    rc = study.main(["--scheduler", cluster.scheduler_address, "--subset", "8",
+                     "--amplitude", "paper", "--liftoff", "off", "--seed", "3", "--out", str(out),
+                     "--fmu", str(fmu), "--no-progress", "--no-docs"])
+    assert rc == 0
+    return out, pd.read_csv(out / "results.csv")
+
+
+def test_design_is_the_papers():
+    rides = design.build()
+    assert len(rides) == 500
+    assert sum(r["group"] == "flexible" for r in rides) == 375
+    assert {r["params"]["suspension.k"] for r in rides} == {1.3e5, 2.4e5, 3.5e5,
+                                                            design.FIFTH_SUSPENSION, 1e6}
+    assert {r["params"]["road.phi0"] for r in rides} == {2e-6, 8e-6, 32e-6, 128e-6, 512e-6}
+    assert design.subset(rides, 8, 3) == design.subset(rides, 8, 3)
+    assert len({id(r) for r in design.subset(rides, 8, 3)}) == 8
+
+
+def test_subset_results_have_every_column_and_finite_values(subset):
+    out, df = subset
+    assert len(df) == 8
+    missing = [c for c in COLUMNS if c not in df.columns]
+    assert missing == []
+    assert df["error"].isna().all()  # CSV: an empty message reads back as NaN
+    numeric = df.drop(columns=["error"]).select_dtypes(include=[np.number])
+    assert numeric.shape[1] > 60
+    assert np.isfinite(numeric.to_numpy()).all()
+    assert np.allclose(df["distance"], 1000.0, rtol=1e-9)
+    assert (df["comfort.index"] > 0).all()
+    assert set(df["comfort.category"]) <= set(range(6)) and set(df["health.zone"]) <= {0, 1, 2}
+    assert (df["road.amplitude"] == 2).all() and (~df["tire.liftoff"]).all()
+    assert (out / "report.md").is_file()
+    if "pyarrow" in sys.modules or _has("pyarrow"):
+        assert len(pd.read_parquet(out / "results.parquet")) == 8
+
+
+def _has(module: str) -> bool:
+    try:
+        __import__(module)
+        return True
+    except ImportError:
+        return False
+
+
+def test_linear_tyre_doubles_every_rms_when_phi0_is_quadrupled(subset, cluster, fmu):
+    """With tire.liftoff = false the model is linear: amplitudes x2 (phi0 x4) -> r.m.s. x2."""
+    from dask.distributed import Client
+    _, df = subset
+    rides = []
+    for _, r in df.iterrows():
+        road = next(k for k, v in design.ROADS.items() if v == r["road.phi0"])
+        ride = design.ride(road, r["speed_kmh"], r["tire.k"], r["suspension.k"], "paper", False,
+                           int(r["road.seed"]))
+        ride["params"]["road.phi0"] = 4 * r["road.phi0"]
+        rides.append(ride)
+    with Client(cluster.scheduler_address) as client:
+        rows, _ = Runner(client, fmu, progress=False).run(rides, desc="x4")
+    rough = pd.DataFrame(rows)
+    for name in RMS_OUTPUTS:
+        np.testing.assert_allclose(rough[name].to_numpy(), 2 * df[name].to_numpy(), rtol=1e-6,
+                                   err_msg=name)
+    np.testing.assert_allclose(rough["feet.crest_z"], df["feet.crest_z"], rtol=1e-6)
+
+
+def synthetic(coef, rigid=False, noise=0.0, seed=0):
+    rides = [r for r in design.build() if (r["group"] == "rigid") == rigid]
+    v = np.array([r["speed_kmh"] for r in rides])
+    R = np.array([r["R"] for r in rides])
+    kw = np.array([r["kw_1e5"] for r in rides])
+    kfs = np.array([r["kfs_1e5"] for r in rides])
+    ln = (-coef["A"] + coef["B"] * np.log(v) + coef["C"] * np.log(R) + coef["D"] / kw
+          + coef["E"] / kfs)
+    ln = ln + noise * np.random.default_rng(seed).standard_normal(len(ln))
+    return np.exp(ln), v, R, kw, kfs
+
+
+KNOWN = {"A": 6.3, "B": 2.5, "C": 0.5, "D": 0.2, "E": -0.3}
+
+
+def test_fit_recovers_known_coefficients_flexible():
+    f = regression.fit(*synthetic(KNOWN))
+    for k, want in KNOWN.items():
+        assert f.coef[k] == pytest.approx(want, rel=1e-6), k
+    assert f.adj_r2 == pytest.approx(1.0, abs=1e-12)
+    noisy = regression.fit(*synthetic(KNOWN, noise=1e-4))
+    for k, want in KNOWN.items():
+        assert noisy.coef[k] == pytest.approx(want, rel=1e-2, abs=1e-3), k
+    assert 0.99999 < noisy.adj_r2 < 1.0
+
+
+def test_fit_rigid_drops_the_tyre_term():
+    coef = dict(KNOWN, D=0.0)
+    f = regression.fit(*synthetic(coef, rigid=True))
+    assert f.terms == ["A", "B", "C", "E"] and f.coef["D"] == 0.0
+    for k in ("A", "B", "C", "E"):
+        assert f.coef[k] == pytest.approx(coef[k], rel=1e-6), k
+    # eq. 20 solved for v gives back the speed it was evaluated at
+    ln15 = -coef["A"] + coef["B"] * math.log(15) + coef["C"] * math.log(8) + coef["E"] / 2.4
+    assert f.speed_at(math.exp(ln15), 8, 10, 2.4) == pytest.approx(15, rel=1e-9)
+
+
+def test_crossing_speed_interpolates_in_log_log():
+    speeds = [5, 10, 15, 20, 25]
+    assert regression.crossing_speed(speeds, [0.1 * (v / 5) ** 2 for v in speeds], 0.4) \
+        == pytest.approx(10.0)
+    assert regression.crossing_speed(speeds, [0.1 * (v / 5) ** 2 for v in speeds], 0.9) \
+        == pytest.approx(15.0)
+    assert regression.crossing_speed(speeds, [2, 3, 4, 5, 6], 1.5) == -math.inf
+    assert regression.crossing_speed(speeds, [0.1] * 5, 1.5) == math.inf
+    assert regression.fmt_speed(-math.inf) == "< 5" and regression.fmt_speed(math.inf) == "> 25"
