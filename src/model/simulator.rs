@@ -18,7 +18,7 @@ pub const MAX_BISECTIONS: u32 = 6;
 /// ISO 2631-1 running r.m.s. window for the MTVV [s].
 pub const MTVV_WINDOW: f64 = 1.0;
 /// Communication points closer than this fraction of a step to a grid point are on it.
-const GRID_SNAP: f64 = 1e-6;
+const GRID_SNAP: f64 = 1e-9;
 
 /// Inputs held over a communication step, with optional first derivatives (FMI input
 /// interpolation).

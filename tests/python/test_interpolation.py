@@ -6,7 +6,7 @@ with the ramp's value at t = 0; before every fmi2DoStep the master sets the ramp
 step's start and, in the interpolated rides, its derivative too. Three ways to give the ramp:
 
 - derivative: one step of T, value u(0) and du/dt (the FMU follows u(0) + du/dt * t);
-- staircase:  steps of h = 1 ms (the internal step `solver.step`), values u(t_k) only, each
+- staircase:  steps of h = 2 ms (the internal step `solver.step`), values u(t_k) only, each
               held over its step (setting a value without a derivative zeroes the derivative);
 - held:       one step of T, value u(0) only.
 
@@ -27,7 +27,7 @@ import masters
 from masters import LowLevelMaster, Scenario
 
 T = 1.0  # ride duration [s], one large communication step
-H = 1e-3  # staircase step [s] = the FMU's internal step `solver.step`
+H = 2e-3  # staircase step [s] = the FMU's internal step `solver.step` (on its grid)
 
 
 @dataclass(frozen=True)
@@ -54,7 +54,7 @@ RAMPS = [ROAD_RAMP, SPEED_RAMP]
 # Displacement-like outputs: they respond to the input through the mechanics' low-pass
 # (positions), an integral (distance) or are the road itself. Accelerations, forces and the
 # ISO 2631-1 metrics built on accelerations are left out of the staircase comparison: the
-# staircase really is a different road, with a step of r*h every millisecond (2e-5 m for the
+# staircase really is a different road, with a step of r*h every internal step (4e-5 m for the
 # road ramp), and the tyre force (stiffness 1.3e5 N/m) jumps by ~2.6 N at each of them, so
 # those outputs feel a 1 kHz sawtooth shake that the ramp does not have.
 POSITIONS = ["road.front", "road.rear", "body.z", "body.pitch", "wheel_front.z", "distance"]
@@ -153,10 +153,10 @@ def test_speed_ramp_with_derivative_matches_the_1ms_staircase(rides):
     assert {n: (stair[n], held[n]) for n in POSITIONS if not stair[n] <= 2e-2 * held[n]} == {}
 
 
-@pytest.mark.parametrize("step", [0.1, H], ids=["0.1s", "1ms"])
+@pytest.mark.parametrize("step", [0.1, H], ids=["0.1s", "2ms"])
 @pytest.mark.parametrize("ramp", RAMPS, ids=lambda r: r.name)
 def test_ramp_with_derivative_is_independent_of_the_step(rides, fmu, outputs, ramp, step):
-    """The ramp with its derivative over steps of 0.1 s (or 1 ms), value and derivative set
+    """The ramp with its derivative over steps of 0.1 s (or 2 ms), value and derivative set
     again at each step, ends where one step of 1 s does, to 1e-9 relative on every output:
     the internal grid is aligned to absolute time and these communication points are on it."""
     ref = rides(ramp, "derivative")
