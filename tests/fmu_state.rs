@@ -139,3 +139,25 @@ fn corrupt_truncated_or_foreign_bytes_are_refused() {
     );
     assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, fmi2OK);
 }
+
+#[test]
+fn states_larger_than_any_value_array_still_serialize() {
+    // solver.step = 1e-5 keeps 4 x 1e5 MTVV window samples: a state of about 3 MB, more than
+    // the MAX_ARRAY elements any vr/value array may announce.
+    let f = Fmu::new("fine");
+    assert_eq!(f.set_real("solver.step", 1e-5), fmi2OK);
+    assert_eq!(f.set_real("road.length", 10.0), fmi2OK);
+    f.init(0.0, None);
+    ride(&f, 0.0, 5, 0.01);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, fmi2OK);
+    let bytes = serialized(&f, s);
+    assert!(bytes.len() > escooter::fmi2::guard::MAX_ARRAY);
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, fmi2OK);
+    let g = Fmu::new("fine copy");
+    let (status, mut copy) = deserialize(&g, &bytes);
+    assert_eq!(status, fmi2OK, "{}", g.last_message());
+    assert_eq!(unsafe { fmi2SetFMUstate(g.c, copy) }, fmi2OK);
+    assert_eq!(unsafe { fmi2FreeFMUstate(g.c, &mut copy) }, fmi2OK);
+    assert_eq!(ride(&g, 0.05, 3, 0.01), ride(&f, 0.05, 3, 0.01));
+}

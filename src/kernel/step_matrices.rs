@@ -183,7 +183,11 @@ impl StepCache {
     pub fn partial(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> Arc<StepMatrices> {
         // Lengths that differ by rounding only (a bisected piece computed as b - a) share one
         // entry: 2^-40 of a step is far below anything the matrices resolve.
-        let key = (h / plant.params.step * (1u64 << 40) as f64).round() as u64;
+        let scale = (1u64 << 40) as f64;
+        let key = (h / plant.params.step * scale).round() as u64;
+        // Discretise the quantised length itself, so the matrices never depend on which of the
+        // nearly equal lengths came first (a restored state then continues bit-identically).
+        let h = key as f64 / scale * plant.params.step;
         if let Some((_, _, m)) = self
             .partial
             .iter()

@@ -187,12 +187,13 @@ impl Mechanics {
     }
 
     /// Static equilibrium positions on a road with both tyres in contact (zero velocities).
-    pub fn equilibrium(&self, road_front: f64, road_rear: f64) -> Vector3<f64> {
+    /// `None` if the scooter has no equilibrium (a singular stiffness matrix).
+    pub fn equilibrium(&self, road_front: f64, road_rear: f64) -> Option<Vector3<f64>> {
         let g = self.generalised(ContactMode::BOTH);
         let rhs = g.bz * Vector2::new(road_front, road_rear);
         g.k.lu()
             .solve(&rhs)
-            .expect("the stiffness matrix with both tyres down is regular")
+            .filter(|q| q.iter().all(|v| v.is_finite()))
     }
 
     /// The generalised forces of one contact mode, `Q = -K q - D dq + Bz u + Bdz u' + qc`.

@@ -166,6 +166,21 @@ impl Params {
         if let Some((name, v)) = non_negative.iter().find(|(_, v)| *v < 0.0) {
             return Err(format!("{name} = {v} must be >= 0"));
         }
+        // Far below any scooter, but keeps the mass and stiffness matrices well conditioned.
+        let least = [
+            ("frame.mass", self.frame_mass, 1e-3),
+            ("rider.mass", self.rider_mass, 1e-3),
+            ("tire.mass", self.tire_mass, 1e-3),
+            ("body.I_pitch", self.i_pitch, 1e-6),
+            ("tire.k", self.tire_k, 1.0),
+            // Without a front spring the body would pivot freely about the rear axle.
+            ("suspension.k", self.suspension_k, 1.0),
+        ];
+        if let Some((name, v, min)) = least.iter().find(|(_, v, min)| v < min) {
+            return Err(format!(
+                "{name} = {v} is not physical: it must be at least {min}"
+            ));
+        }
         if self.x_cg.abs() >= self.wheelbase / 2.0 {
             return Err(format!(
                 "body.x_cg = {} must lie between the axles (|x_cg| < wheelbase/2 = {})",

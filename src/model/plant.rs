@@ -109,10 +109,17 @@ impl Plant {
     }
 
     /// Coupled state of static equilibrium: positions on the road, everything else at rest.
-    pub fn equilibrium_state(&self, road_front: f64, road_rear: f64) -> DVector<f64> {
-        let q = self.mech.equilibrium(road_front, road_rear);
+    pub fn equilibrium_state(
+        &self,
+        road_front: f64,
+        road_rear: f64,
+    ) -> Result<DVector<f64>, String> {
+        let q = self
+            .mech
+            .equilibrium(road_front, road_rear)
+            .ok_or("the parameters give no static equilibrium (singular stiffness matrix)")?;
         let mut x = DVector::zeros(self.states());
         x.rows_mut(0, 3).copy_from(&q);
-        x
+        Ok(x)
     }
 }

@@ -108,7 +108,7 @@ impl Simulator {
         sim.road_now = sim.road_at(origin);
         let x0 = sim
             .plant
-            .equilibrium_state(sim.road_now.front, sim.road_now.rear);
+            .equilibrium_state(sim.road_now.front, sim.road_now.rear)?;
         sim.x.copy_from_slice(x0.as_slice());
         sim.mode = sim.contact_mode(&sim.x, &sim.road_now);
         let aw = sim.plant.weighted(&sim.x);

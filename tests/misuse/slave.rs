@@ -49,7 +49,7 @@ impl Slave {
     /// An instance in `state`. StepFailed is never entered by this FMU and Error only after a
     /// caught panic: both are set the way the FMU itself would set them.
     pub fn in_state(state: State) -> Slave {
-        let s = Slave::new();
+        let mut s = Slave::new();
         let ok = |status: fmi2Status, what: &str| assert_eq!(status, fmi2OK, "{what}");
         if state != State::Instantiated {
             ok(
@@ -75,12 +75,14 @@ impl Slave {
         s
     }
 
-    fn instance(&self) -> &mut escooter::fmi2::instance::Instance {
+    fn instance(&mut self) -> &mut escooter::fmi2::instance::Instance {
         unsafe { guard::instance(self.c) }.expect("a live instance")
     }
 
     pub fn state(&self) -> State {
-        self.instance().state()
+        unsafe { guard::instance(self.c) }
+            .expect("a live instance")
+            .state()
     }
 
     pub fn messages(&self) -> Vec<Message> {
