@@ -50,7 +50,7 @@ def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--repeat", type=int, default=3,
-                   help="rounds of each measurement, best reported (3; a uses max(5, N))")
+                   help="rounds of each measurement, best reported (3; a and b: max(5, N))")
     p.add_argument("--distance", type=float, default=1000.0,
                    help="ride length [m] (1000; less only for a quick try)")
     p.add_argument("--no-build", action="store_true",
@@ -286,7 +286,7 @@ def part_b(fmu: Fmu, null: Fmu, duration: float, repeat: int):
     ours_vr = [fmu.vr(n) for n in READ]
     null_vr = [null.vr("y")] * len(READ)  # same number of values read per step
     ours, base = [], []
-    for _ in range(repeat):
+    for _ in range(max(5, repeat)):
         ours.append(comm_loop_ride(fmu, ours_vr, steps, h, reals={"speed": SPEED}))
         base.append(comm_loop_ride(null, null_vr, steps, h))
     print(summary("escooter", ours))
@@ -368,8 +368,8 @@ def table(m: dict, rows, repeat: int, duration: float, step_ms: str) -> str:
         f"Machine: `nproc` {m['nproc']}, {m['cpu']}; load average at the start "
         f"{load} (1 / 5 / 15 min); Python {m['python']}. A {duration:g} m ride at 20 km/h "
         f"({duration / SPEED:g} s) on the built-in AB road, `solver.step` {step_ms}; each "
-        f"contender measured side by side in the same run, best of {repeat} "
-        f"(a: best of {max(5, repeat)}), `tools/bench-e2e`.",
+        f"contender measured side by side in the same run (interleaved), best of "
+        f"{max(5, repeat)} (c: best of {repeat}); `tools/bench-e2e`.",
         "",
         "| | benchmark | result | target | met |",
         "|---|---|---|---|---|",

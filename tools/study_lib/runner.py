@@ -8,7 +8,7 @@ reuses it for every ride with fmi2Reset:
     set parameters (Instantiated) -> setupExperiment(0, T) -> enter/exit initialization
     -> doStep(0, T) (or a few long steps) -> read every output -> reset
 
-The FMU computes the ISO 2631-1 results internally on its own 1 ms grid, so one step per ride
+The FMU computes the ISO 2631-1 results internally on its own internal grid (solver.step), so one step per ride
 gives the same values as any finer communication step.
 """
 
