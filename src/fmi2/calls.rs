@@ -209,17 +209,7 @@ pub fn do_step(i: &mut Instance, current: f64, step: f64) -> CallResult {
 pub unsafe fn get_state(i: &mut Instance, state: *mut fmi2FMUstate) -> CallResult {
     let slot = out(state, "FMUstate pointer")?;
     let snapshot = i.snapshot();
-    match state_box(*slot) {
-        Some(existing) => existing.snapshot = snapshot,
-        None if slot.is_null() => {
-            *slot = Box::into_raw(Box::new(StateBox {
-                magic: STATE_MAGIC,
-                snapshot,
-            })) as fmi2FMUstate
-        }
-        None => return Err(Failure::error("FMUstate is not a state of this FMU")),
-    }
-    Ok(fmi2OK)
+    store(slot, snapshot)
 }
 
 /// fmi2SetFMUstate.
@@ -303,6 +293,15 @@ pub unsafe fn deserialize_state(
     let slot = out(state, "FMUstate pointer")?;
     let data = slice_up_to(bytes as *const u8, size, MAX_STATE_BYTES, "serializedState")?;
     let snapshot = deserialize(data).map_err(Failure::error)?;
+    store(slot, snapshot)
+}
+
+/// Puts a snapshot into the master's slot: a new state if the slot is null, else the state it
+/// holds is overwritten (FMI 2.0 lets the master reuse a state).
+///
+/// # Safety
+/// `*slot` must be null or a pointer the master got from this FMU.
+unsafe fn store(slot: &mut fmi2FMUstate, snapshot: Snapshot) -> CallResult {
     match state_box(*slot) {
         Some(existing) => existing.snapshot = snapshot,
         None if slot.is_null() => {
