@@ -87,14 +87,11 @@ fn aggregates(o: &Outputs) -> Vec<(&'static str, f64)> {
 
 /// Complex steady state `q` of SPEC §1 written out directly (not from `dynamics.rs`): the
 /// 3x3 system `-w^2 M q = Q(q, jw q, u, jw u)` for road amplitudes `u`.
-fn spec_response(p: &Params, w: f64, u: [C; 2]) -> (Vector3<C>, Vector3<C>) {
-    let m = p.frame_mass + p.rider_mass;
-    let mt = p.tire_mass;
+/// SPEC §1 mass matrix, written from the SPEC independently of `src/model`.
+fn spec_mass_matrix(p: &Params) -> Matrix3<f64> {
+    let (m, mt) = (p.frame_mass + p.rider_mass, p.tire_mass);
     let lb = p.wheelbase / 2.0 + p.x_cg;
-    let lf = p.wheelbase / 2.0 - p.x_cg;
-    let d_fs = 2.0 * p.suspension_zeta * (p.suspension_k * m / 2.0).sqrt();
-    let jw = C::new(0.0, w);
-    let mass = Matrix3::new(
+    Matrix3::new(
         m + mt,
         -mt * lb,
         0.0,
@@ -105,7 +102,15 @@ fn spec_response(p: &Params, w: f64, u: [C; 2]) -> (Vector3<C>, Vector3<C>) {
         0.0,
         mt,
     )
-    .map(C::from);
+}
+
+fn spec_response(p: &Params, w: f64, u: [C; 2]) -> (Vector3<C>, Vector3<C>) {
+    let m = p.frame_mass + p.rider_mass;
+    let lb = p.wheelbase / 2.0 + p.x_cg;
+    let lf = p.wheelbase / 2.0 - p.x_cg;
+    let d_fs = 2.0 * p.suspension_zeta * (p.suspension_k * m / 2.0).sqrt();
+    let jw = C::new(0.0, w);
+    let mass = spec_mass_matrix(p).map(C::from);
     // Right-hand side of the equations of motion for complex amplitudes q and u.
     let forces = |q: Vector3<C>, u: [C; 2]| {
         let f_s = (q[0] + q[1] * lf - q[2]) * (p.alpha0.cos() * (p.suspension_k + jw * d_fs));
@@ -490,19 +495,7 @@ fn reference_bump(dt: f64, duration: f64, sub: usize) -> Vec<[f64; 5]> {
     let d_fs = 2.0 * p.suspension_zeta * (p.suspension_k * m / 2.0).sqrt();
     let n0f = m * p.g * lb / (lf + lb) + mt * p.g;
     let n0r = m * p.g * lf / (lf + lb) + mt * p.g;
-    let mass_inv = Matrix3::new(
-        m + mt,
-        -mt * lb,
-        0.0,
-        -mt * lb,
-        p.i_pitch + mt * lb * lb,
-        0.0,
-        0.0,
-        0.0,
-        mt,
-    )
-    .try_inverse()
-    .unwrap();
+    let mass_inv = spec_mass_matrix(&p).try_inverse().unwrap();
     // Input of communication step k: linear from bump(v dt k) to bump(v dt (k+1)).
     let segment = |k: f64, t: f64| -> (f64, f64) {
         if k < 0.0 {
