@@ -76,15 +76,15 @@ fn time_domain_gain(w: Weighting, f: f64, h: f64, settle: f64, span: f64) -> f64
     for k in 0..=k1 {
         let t = k as f64 * h;
         if k >= k0 {
-            cin.push(u(t));
-            cout.push((ss.c.clone() * &x)[0]);
+            cin.push([u(t)]);
+            cout.push([(ss.c.clone() * &x)[0]]);
         }
         let t1 = (k + 1) as f64 * h;
         herm.copy_from_slice(&[u(t), du(t), u(t1), du(t1)]);
         x = &d.phi * &x + &d.g * &herm;
     }
     assert!((cout.duration() - span).abs() < 1e-9);
-    cout.rms() / cin.rms()
+    cout.rms()[0] / cin.rms()[0]
 }
 
 #[test]
@@ -130,35 +130,35 @@ fn unit_sine_metrics() {
     let n = (20.0 / h).round() as usize; // 20 s, 100 whole periods
     let mut c = Channel::new(h, 1.0).unwrap();
     for k in 0..=n {
-        c.push((2.0 * PI * f * k as f64 * h).sin());
+        c.push([(2.0 * PI * f * k as f64 * h).sin()]);
         if k >= 1000 {
-            assert!((c.mtvv() - FRAC_1_SQRT_2).abs() < 1e-9, "MTVV past 1 s");
+            assert!((c.mtvv()[0] - FRAC_1_SQRT_2).abs() < 1e-9, "MTVV past 1 s");
         }
     }
     let t = c.duration();
-    assert!((c.rms() - FRAC_1_SQRT_2).abs() < 1e-6);
-    assert!(rel(c.vdv(), (3.0 * t / 8.0).powf(0.25)) < 1e-6);
-    assert!((c.mtvv() - c.rms()).abs() < 1e-9);
-    assert!((c.crest() - SQRT_2).abs() < 1e-6);
+    assert!((c.rms()[0] - FRAC_1_SQRT_2).abs() < 1e-6);
+    assert!(rel(c.vdv()[0], (3.0 * t / 8.0).powf(0.25)) < 1e-6);
+    assert!((c.mtvv()[0] - c.rms()[0]).abs() < 1e-9);
+    assert!((c.crest()[0] - SQRT_2).abs() < 1e-6);
 
     // Off-grid frequency: the sampled peak is within (pi f h)^2 / 2 of 1.
     let mut c = Channel::new(h, 1.0).unwrap();
     let f = 7.3;
     for k in 0..=(f64::round(100.0 / f / h) as usize) {
-        c.push((2.0 * PI * f * k as f64 * h).sin());
+        c.push([(2.0 * PI * f * k as f64 * h).sin()]);
     }
     let sampling = (PI * f * h).powi(2) / 2.0;
     assert!(
-        (c.crest() - SQRT_2).abs() < SQRT_2 * (sampling + 1e-4),
+        (c.crest()[0] - SQRT_2).abs() < SQRT_2 * (sampling + 1e-4),
         "{}",
-        c.crest()
+        c.crest()[0]
     );
 
     let mut c = Channel::new(h, 1.0).unwrap();
     for _ in 0..3000 {
-        c.push(0.8);
+        c.push([0.8]);
     }
-    assert!((c.crest() - 1.0).abs() < 1e-12);
+    assert!((c.crest()[0] - 1.0).abs() < 1e-12);
 }
 
 #[test]

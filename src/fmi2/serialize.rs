@@ -15,7 +15,7 @@ use crate::model::{Params, Simulator};
 
 const MAGIC: &[u8; 8] = b"ESCOOTER";
 /// Format version; states of other versions are refused.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 const HEADER: usize = 8 + 4 + 8;
 const CHECKSUM: usize = 8;
 

@@ -2,42 +2,74 @@
 //! per-instance cache of them.
 //!
 //! The coupled transition matrix is block lower triangular: the mechanics evolve on their own,
-//! each weighting filter sees the mechanics and itself. Each block is stored on its own, padded
-//! to [`LANES`] rows, so every inner loop is a fixed-length `axpy` the compiler vectorises.
-
-use std::sync::Arc;
+//! each weighting filter sees the mechanics and itself. The kernels work on the [`Padded`]
+//! state, where the mechanics and every filter block each fill [`LANES`] values (zeros after
+//! the real states), so every inner loop is a fixed-length `axpy` on whole vectors and every
+//! block is read and written in one piece.
 
 use crate::model::discretize::discretize;
-use crate::model::dynamics::{ContactMode, MECH};
+use crate::model::dynamics::{ContactMode, FILTERS, MECH};
 use crate::model::plant::Plant;
+
+use super::Isa;
 
 /// Number of Hermite road values per step: (height, rate) x (start, end) x (front, rear).
 pub const HERMITE: usize = 8;
-/// Rows of a filter block after padding (the largest weighting filter has 8 states).
+/// Values per block of the padded state (the largest weighting filter has 8 states).
 pub const LANES: usize = 8;
+const BLOCKS: usize = FILTERS.len();
+/// Length of the padded state: the mechanics, then each filter, [`LANES`] values each.
+pub const PADDED: usize = LANES * (1 + BLOCKS);
+
+/// The coupled state in the kernels' layout: mechanics in `0..MECH`, filter block `b` from
+/// `LANES * (1 + b)`, zeros elsewhere.
+pub type Padded = [f64; PADDED];
 
 type Column = [f64; LANES];
 
-/// One filter block's rows of the transition: from the mechanics, from itself, from the road.
+/// Index in the [`Padded`] state of the first value of filter block `b`.
+pub const fn block_start(b: usize) -> usize {
+    LANES * (1 + b)
+}
+
+/// The padded state of a coupled state in the plant's layout.
+pub fn pad(plant: &Plant, x: &[f64]) -> Padded {
+    assert_eq!(x.len(), plant.states(), "coupled state size");
+    let mut p = [0.0; PADDED];
+    p[..MECH].copy_from_slice(&x[..MECH]);
+    for (b, f) in plant.filters.iter().enumerate() {
+        assert!(f.c.len() <= LANES, "filter blocks fit the padded layout");
+        p[block_start(b)..block_start(b) + f.c.len()].copy_from_slice(&x[f.start..f.end()]);
+    }
+    p
+}
+
+/// The coupled state in the plant's layout of a padded state.
+pub fn unpad(plant: &Plant, p: &Padded) -> Vec<f64> {
+    let mut x = vec![0.0; plant.states()];
+    x[..MECH].copy_from_slice(&p[..MECH]);
+    for (b, f) in plant.filters.iter().enumerate() {
+        x[f.start..f.end()].copy_from_slice(&p[block_start(b)..block_start(b) + f.c.len()]);
+    }
+    x
+}
+
+/// One block's rows of the transition: from the mechanics, from the road, from itself (zero
+/// for the mechanics, which `from_mech` covers), and the constant.
 #[derive(Clone, Debug)]
-struct FilterStep {
-    start: usize,
-    len: usize,
+struct BlockStep {
     from_mech: [Column; MECH],
-    from_self: [Column; LANES],
     from_road: [Column; HERMITE],
+    from_self: [Column; LANES],
     constant: Column,
 }
 
 /// `x(h) = phi x(0) + g hermite + gc` for the coupled state.
 #[derive(Clone, Debug)]
 pub struct StepMatrices {
-    mech_phi: [[f64; MECH]; MECH],
-    mech_g: [[f64; MECH]; HERMITE],
-    mech_c: [f64; MECH],
-    filters: Vec<FilterStep>,
-    /// The CPU has 256-bit vectors (AVX2): run the same arithmetic on them.
-    wide: bool,
+    mech: BlockStep,
+    filters: [BlockStep; BLOCKS],
+    isa: Isa,
 }
 
 impl StepMatrices {
@@ -47,31 +79,12 @@ impl StepMatrices {
         let d = discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h);
         // discretize() orders the road columns per input [u0, du0, u1, du1], inputs front, rear,
         // which is the order of the Hermite vector.
-        let mut m = StepMatrices {
-            mech_phi: [[0.0; MECH]; MECH],
-            mech_g: [[0.0; MECH]; HERMITE],
-            mech_c: [0.0; MECH],
-            filters: Vec::with_capacity(plant.filters.len()),
-            wide: wide_vectors(),
-        };
-        for r in 0..MECH {
-            for c in 0..MECH {
-                m.mech_phi[c][r] = d.phi[(r, c)];
-            }
-            for j in 0..HERMITE {
-                m.mech_g[j][r] = d.g[(r, j)];
-            }
-            m.mech_c[r] = d.gc[r];
-        }
-        for block in &plant.filters {
-            let (start, len) = (block.start, block.c.len());
-            assert!(len <= LANES, "filter blocks fit the padded layout");
-            let mut f = FilterStep {
-                start,
-                len,
+        let block = |start: usize, len: usize, own: bool| {
+            assert!(len <= LANES, "blocks fit the padded layout");
+            let mut f = BlockStep {
                 from_mech: [[0.0; LANES]; MECH],
-                from_self: [[0.0; LANES]; LANES],
                 from_road: [[0.0; LANES]; HERMITE],
+                from_self: [[0.0; LANES]; LANES],
                 constant: [0.0; LANES],
             };
             for i in 0..len {
@@ -79,128 +92,235 @@ impl StepMatrices {
                 for c in 0..MECH {
                     f.from_mech[c][i] = d.phi[(r, c)];
                 }
-                for c in 0..len {
-                    f.from_self[c][i] = d.phi[(r, start + c)];
+                if own {
+                    for c in 0..len {
+                        f.from_self[c][i] = d.phi[(r, start + c)];
+                    }
                 }
                 for j in 0..HERMITE {
                     f.from_road[j][i] = d.g[(r, j)];
                 }
                 f.constant[i] = d.gc[r];
             }
-            m.filters.push(f);
+            f
+        };
+        let filters = std::array::from_fn(|b| {
+            let f = &plant.filters[b];
+            block(f.start, f.c.len(), true)
+        });
+        StepMatrices {
+            mech: block(0, MECH, false),
+            filters,
+            isa: Isa::detect(),
         }
-        m
     }
 
-    /// `out = phi x + g hermite + gc`, skipping the structurally zero blocks.
-    pub fn apply(&self, x: &[f64], hermite: &[f64; HERMITE], out: &mut [f64]) {
+    /// `out = phi x + g hermite + gc`, skipping the structurally zero blocks; every value of
+    /// `out` is written, the padding with zeros.
+    #[inline]
+    pub fn apply(&self, x: &Padded, hermite: &[f64; HERMITE], out: &mut Padded) {
         #[cfg(target_arch = "x86_64")]
-        if self.wide {
-            // SAFETY: `wide` is set only when the CPU reports AVX2 (see `wide_vectors`).
-            return unsafe { apply_avx2(self, x, hermite, out) };
+        match self.isa {
+            // SAFETY: `isa` comes from `Isa::detect`, which saw these features on this CPU.
+            Isa::Avx512 => unsafe { apply_avx512(self, x, hermite, out) },
+            Isa::Avx2 => unsafe { apply_avx2(self, x, hermite, out) },
+            Isa::Portable => apply_body(self, x, hermite, out),
         }
-        apply_body(self, x, hermite, out)
+        #[cfg(not(target_arch = "x86_64"))]
+        apply_body(self, x, hermite, out);
+    }
+
+    /// The mechanical rows of [`StepMatrices::apply`] alone, with the same bits: enough to
+    /// tell the contact mode at the end of a step.
+    #[inline]
+    pub fn apply_mech(&self, x: &Padded, hermite: &[f64; HERMITE]) -> [f64; LANES] {
+        #[cfg(target_arch = "x86_64")]
+        match self.isa {
+            // SAFETY: `isa` comes from `Isa::detect`, which saw these features on this CPU.
+            Isa::Avx512 => unsafe { mech_avx512(self, x, hermite) },
+            Isa::Avx2 => unsafe { mech_avx2(self, x, hermite) },
+            Isa::Portable => mech_body(self, x, hermite),
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        mech_body(self, x, hermite)
     }
 }
 
-/// True when the CPU has AVX2. The arithmetic is the same element-wise multiply and add in the
-/// same order (no fused multiply-add), so results are bit-identical with or without it.
-fn wide_vectors() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
+/// [`apply_body`] compiled for 512-bit vectors.
+///
+/// # Safety
+/// The CPU must support AVX-512F and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,fma")]
+unsafe fn apply_avx512(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE], out: &mut Padded) {
+    apply_body(m, x, hermite, out)
 }
 
 /// [`apply_body`] compiled for 256-bit vectors.
 ///
 /// # Safety
-/// The CPU must support AVX2.
+/// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn apply_avx2(m: &StepMatrices, x: &[f64], hermite: &[f64; HERMITE], out: &mut [f64]) {
+#[target_feature(enable = "avx2,fma")]
+unsafe fn apply_avx2(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE], out: &mut Padded) {
     apply_body(m, x, hermite, out)
 }
 
+/// [`mech_body`] compiled for 512-bit vectors.
+///
+/// # Safety
+/// The CPU must support AVX-512F and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,fma")]
+unsafe fn mech_avx512(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE]) -> Column {
+    mech_body(m, x, hermite)
+}
+
+/// [`mech_body`] compiled for 256-bit vectors.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn mech_avx2(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE]) -> Column {
+    mech_body(m, x, hermite)
+}
+
 #[inline(always)]
-fn apply_body(m: &StepMatrices, x: &[f64], hermite: &[f64; HERMITE], out: &mut [f64]) {
-    let mut mech = m.mech_c;
-    for (col, &xc) in m.mech_phi.iter().zip(&x[..MECH]) {
-        axpy(&mut mech, col, xc);
-    }
-    for (col, &u) in m.mech_g.iter().zip(hermite) {
-        axpy(&mut mech, col, u);
-    }
-    out[..MECH].copy_from_slice(&mech);
-    for f in &m.filters {
-        let mut acc = f.constant;
-        for (col, &xc) in f.from_mech.iter().zip(&x[..MECH]) {
-            axpy(&mut acc, col, xc);
-        }
-        for (col, &xc) in f.from_self.iter().zip(&x[f.start..f.start + f.len]) {
-            axpy(&mut acc, col, xc);
-        }
-        for (col, &u) in f.from_road.iter().zip(hermite) {
-            axpy(&mut acc, col, u);
-        }
-        out[f.start..f.start + f.len].copy_from_slice(&acc[..f.len]);
+fn mech_body(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE]) -> Column {
+    let xm: &[f64; MECH] = x[..MECH].try_into().expect("mechanical state");
+    block_rows(&m.mech, xm, None, hermite)
+}
+
+#[inline(always)]
+fn apply_body(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE], out: &mut Padded) {
+    let xm: &[f64; MECH] = x[..MECH].try_into().expect("mechanical state");
+    let (mech_out, filters_out) = out.split_at_mut(LANES);
+    let mech_out: &mut Column = mech_out.try_into().expect("one block");
+    *mech_out = mech_body(m, x, hermite);
+    for (b, (f, dst)) in m
+        .filters
+        .iter()
+        .zip(filters_out.chunks_exact_mut(LANES))
+        .enumerate()
+    {
+        let start = block_start(b);
+        let own: &Column = x[start..start + LANES].try_into().expect("one block");
+        let dst: &mut Column = dst.try_into().expect("one block");
+        *dst = block_rows(f, xm, Some(own), hermite);
     }
 }
 
+/// One block's new values, summed in three independent parts (mechanics with the constant,
+/// the road, the block's own states) added at the end: short dependency chains.
+#[inline(always)]
+fn block_rows(
+    f: &BlockStep,
+    xm: &[f64; MECH],
+    own: Option<&Column>,
+    hermite: &[f64; HERMITE],
+) -> Column {
+    let mut from_mech = f.constant;
+    let mut from_road = [0.0; LANES];
+    for (col, &xc) in f.from_mech.iter().zip(xm) {
+        axpy(&mut from_mech, col, xc);
+    }
+    for (col, &u) in f.from_road.iter().zip(hermite) {
+        axpy(&mut from_road, col, u);
+    }
+    let mut sum = [0.0; LANES];
+    if let Some(own) = own {
+        let mut from_self = [0.0; LANES];
+        for (col, &xc) in f.from_self.iter().zip(own) {
+            axpy(&mut from_self, col, xc);
+        }
+        for (s, o) in sum.iter_mut().zip(&from_self) {
+            *s = *o;
+        }
+    }
+    for ((s, a), b) in sum.iter_mut().zip(&from_mech).zip(&from_road) {
+        *s += a + b;
+    }
+    sum
+}
+
+/// `acc += col * x` with one rounding per element (a fused multiply-add, the same bits on every
+/// CPU).
 #[inline(always)]
 fn axpy<const N: usize>(acc: &mut [f64; N], col: &[f64; N], x: f64) {
     for (a, c) in acc.iter_mut().zip(col) {
-        *a += c * x;
+        *a = c.mul_add(x, *a);
     }
 }
 
-/// Lazily built step matrices of one instance: the full step of every contact mode, and the
-/// partial steps of contact-change bisections and of communication points off the grid.
+/// Halvings of the internal step with their own cache entries: `step / 2^d` for
+/// `d = 0..=HALVINGS` (contact-change bisection, and communication steps of half or a quarter
+/// of the internal step).
+pub const HALVINGS: usize = 8;
+
+/// Lazily built step matrices of one instance: the internal step and its halvings in every
+/// contact mode, found in O(1), and other partial steps (communication points off the grid)
+/// in a small cache.
 #[derive(Clone, Debug, Default)]
 pub struct StepCache {
-    full: [Option<Arc<StepMatrices>>; 4],
-    partial: Vec<(ContactMode, u64, Arc<StepMatrices>)>,
+    /// `[mode][d]`: a step of `step / 2^d`.
+    halvings: [[Option<Box<StepMatrices>>; HALVINGS + 1]; 4],
+    partial: Vec<(ContactMode, u64, Box<StepMatrices>)>,
+    /// Index in `partial` of the last hit: a master with a fixed off-grid step asks for the
+    /// same few lengths in turn.
+    last_hit: usize,
 }
 
-/// Partial steps remembered: the bisection lengths of the four modes, and the few lengths a
-/// master with a fixed off-grid step cycles through.
+/// Other partial steps remembered: the few lengths a master with a fixed off-grid step cycles
+/// through, and their bisections.
 const PARTIAL_CACHE: usize = 64;
 
 impl StepCache {
-    /// Matrices of a full internal step.
-    pub fn full(&mut self, plant: &Plant, mode: ContactMode) -> Arc<StepMatrices> {
-        let h = plant.params.step;
-        self.full[mode.0 as usize]
-            .get_or_insert_with(|| Arc::new(StepMatrices::new(plant, mode, h)))
-            .clone()
+    /// Matrices of a step of length `h` in `mode`.
+    #[inline]
+    pub fn get(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &StepMatrices {
+        let step = plant.params.step;
+        // Scaling by a power of two is exact, so the halvings compare exactly.
+        let mut halved = step;
+        for d in 0..=HALVINGS {
+            if h == halved {
+                return self.halvings[mode.0 as usize][d]
+                    .get_or_insert_with(|| Box::new(StepMatrices::new(plant, mode, h)));
+            }
+            halved *= 0.5;
+        }
+        self.partial(plant, mode, h)
     }
 
     /// Matrices of a step of arbitrary length `h`.
-    pub fn partial(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> Arc<StepMatrices> {
+    #[inline(never)]
+    fn partial(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &StepMatrices {
         // Lengths that differ by rounding only (a bisected piece computed as b - a) share one
         // entry: 2^-40 of a step is far below anything the matrices resolve.
         let scale = (1u64 << 40) as f64;
         let key = (h / plant.params.step * scale).round() as u64;
-        // Discretise the quantised length itself, so the matrices never depend on which of the
-        // nearly equal lengths came first (a restored state then continues bit-identically).
-        let h = key as f64 / scale * plant.params.step;
-        if let Some((_, _, m)) = self
-            .partial
-            .iter()
-            .find(|(md, k, _)| *md == mode && *k == key)
-        {
-            return m.clone();
-        }
-        let m = Arc::new(StepMatrices::new(plant, mode, h));
-        if self.partial.len() == PARTIAL_CACHE {
-            self.partial.remove(0);
-        }
-        self.partial.push((mode, key, m.clone()));
-        m
+        let matches = |e: &(ContactMode, u64, Box<StepMatrices>)| e.0 == mode && e.1 == key;
+        let hit = match self.partial.get(self.last_hit) {
+            Some(e) if matches(e) => Some(self.last_hit),
+            _ => self.partial.iter().position(matches),
+        };
+        let index = match hit {
+            Some(i) => i,
+            None => {
+                // Discretise the quantised length itself, so the matrices never depend on which
+                // of the nearly equal lengths came first (a restored state then continues
+                // bit-identically).
+                let h = key as f64 / scale * plant.params.step;
+                if self.partial.len() == PARTIAL_CACHE {
+                    self.partial.remove(0);
+                }
+                let m = Box::new(StepMatrices::new(plant, mode, h));
+                self.partial.push((mode, key, m));
+                self.partial.len() - 1
+            }
+        };
+        self.last_hit = index;
+        &self.partial[index].2
     }
 }
 
@@ -209,20 +329,71 @@ mod tests {
     use super::*;
     use crate::model::Params;
 
-    /// The AVX2 build does the same multiplies and adds in the same order: identical bits.
+    fn test_state(plant: &Plant) -> Padded {
+        let x: Vec<f64> = (0..plant.states())
+            .map(|i| (i as f64 * 0.731).sin() * 1e-2)
+            .collect();
+        pad(plant, &x)
+    }
+
+    const U: [f64; HERMITE] = [1e-3, -2e-2, 3e-3, 4e-2, -1e-3, 5e-3, 2e-3, -7e-3];
+
+    /// Every vector build does the same fused multiply-adds in the same order: identical bits.
     #[test]
     fn wide_and_portable_kernels_agree_to_the_bit() {
         let plant = Plant::new(&Params::default());
         let m = StepMatrices::new(&plant, ContactMode::BOTH, 2e-3);
-        let n = plant.states();
-        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.731).sin() * 1e-2).collect();
-        let u = [1e-3, -2e-2, 3e-3, 4e-2, -1e-3, 5e-3, 2e-3, -7e-3];
-        let mut portable = vec![0.0; n];
-        apply_body(&m, &x, &u, &mut portable);
-        let mut dispatched = vec![0.0; n];
-        m.apply(&x, &u, &mut dispatched);
-        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-        assert_eq!(bits(&portable), bits(&dispatched), "wide = {}", m.wide);
+        let x = test_state(&plant);
+        let mut portable = [1.0; PADDED];
+        apply_body(&m, &x, &U, &mut portable);
+        let bits = |v: &Padded| v.map(f64::to_bits);
+        let isas = match Isa::detect() {
+            Isa::Portable => vec![Isa::Portable],
+            Isa::Avx2 => vec![Isa::Portable, Isa::Avx2],
+            Isa::Avx512 => vec![Isa::Portable, Isa::Avx2, Isa::Avx512],
+        };
+        for isa in isas {
+            let wide = StepMatrices { isa, ..m.clone() };
+            let mut out = [2.0; PADDED];
+            wide.apply(&x, &U, &mut out);
+            assert_eq!(bits(&portable), bits(&out), "{isa:?}");
+        }
+        let mech = m.apply_mech(&x, &U).map(f64::to_bits);
+        assert_eq!(mech, bits(&portable)[..LANES], "mechanics alone");
         assert!(portable.iter().any(|v| *v != 0.0));
+        assert_eq!(
+            pad(&plant, &unpad(&plant, &portable)),
+            portable,
+            "padding stays zero"
+        );
+    }
+
+    /// The padded kernel computes the dense product of the discretisation.
+    #[test]
+    fn kernel_matches_dense_discretisation() {
+        let plant = Plant::new(&Params::default());
+        for mode in 0..4 {
+            let mode = ContactMode(mode);
+            let h = 1.3e-3;
+            let m = StepMatrices::new(&plant, mode, h);
+            let sys = &plant.systems[mode.0 as usize];
+            let d = discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h);
+            let n = plant.states();
+            let p = test_state(&plant);
+            let x = unpad(&plant, &p);
+            let mut out = [0.0; PADDED];
+            m.apply(&p, &U, &mut out);
+            let out = unpad(&plant, &out);
+            for (r, got) in out.iter().enumerate() {
+                let dense: f64 = (0..n).map(|c| d.phi[(r, c)] * x[c]).sum::<f64>()
+                    + (0..HERMITE).map(|j| d.g[(r, j)] * U[j]).sum::<f64>()
+                    + d.gc[r];
+                let scale = dense.abs().max(1e-6);
+                assert!(
+                    (got - dense).abs() <= 1e-12 * scale,
+                    "mode {mode:?} row {r}: {got} vs {dense}"
+                );
+            }
+        }
     }
 }

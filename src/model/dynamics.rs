@@ -156,6 +156,7 @@ impl Mechanics {
 
     /// Linear contact forces `(front, rear)` `F_c = N0 - k (z_w - z_r) - d (dz_w - dz_r)`,
     /// before any clamping.
+    #[inline]
     pub fn contact_forces(&self, q: &[f64], dq: &[f64], road: &RoadSample) -> (f64, f64) {
         let z_rear = q[0] - self.l_rear * q[1];
         let dz_rear = dq[0] - self.l_rear * dq[1];

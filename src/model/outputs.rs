@@ -2,9 +2,10 @@
 
 use super::dynamics::Axis;
 use super::iso2631::{comfort_category, health_index, total_value};
-use super::metrics::Channel;
+use super::metrics::Channels;
 use super::params::Point;
 use super::simulator::Simulator;
+use crate::kernel::weighted::WEIGHTED;
 
 /// ISO 2631-1 results at one evaluated point (feet or seat).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -96,33 +97,50 @@ pub struct Outputs {
     pub road_rear: f64,
 }
 
-/// r.m.s., VDV and crest of a channel including the part since its last grid sample.
-fn channel_iso(ch: &Channel, now: f64, tail: f64) -> (f64, f64, f64, f64) {
-    if tail > 0.0 {
-        let rms = ch.rms_with_tail(now, tail);
-        let peak = ch.peak_with_tail(now);
-        let crest = if rms > 0.0 { peak / rms } else { 0.0 };
-        (rms, ch.vdv_with_tail(now, tail), ch.mtvv(), crest)
-    } else {
-        (ch.rms(), ch.vdv(), ch.mtvv(), ch.crest())
-    }
+/// ISO results of every weighted channel, including the part since the last grid sample.
+struct ChannelIso {
+    aw: [f64; WEIGHTED],
+    rms: [f64; WEIGHTED],
+    vdv: [f64; WEIGHTED],
+    mtvv: [f64; WEIGHTED],
+    crest: [f64; WEIGHTED],
 }
 
-fn point_iso(z: &Channel, x: &Channel, awz: f64, awx: f64, tail: f64) -> PointIso {
-    let (awz_rms, vdv_z, mtvv_z, crest_z) = channel_iso(z, awz, tail);
-    let (awx_rms, vdv_x, mtvv_x, crest_x) = channel_iso(x, awx, tail);
-    PointIso {
-        awz,
-        awx,
-        awz_rms,
-        awx_rms,
-        a_v: total_value(awx_rms, awz_rms),
-        vdv_z,
-        vdv_x,
-        mtvv_z,
-        mtvv_x,
-        crest_z,
-        crest_x,
+impl ChannelIso {
+    fn new(ch: &Channels<WEIGHTED>, aw: [f64; WEIGHTED], tail: f64) -> Self {
+        let (rms, vdv, crest) = if tail > 0.0 {
+            (
+                ch.rms_with_tail(aw, tail),
+                ch.vdv_with_tail(aw, tail),
+                ch.crest_with_tail(aw, tail),
+            )
+        } else {
+            (ch.rms(), ch.vdv(), ch.crest())
+        };
+        ChannelIso {
+            aw,
+            rms,
+            vdv,
+            mtvv: ch.mtvv(),
+            crest,
+        }
+    }
+
+    /// The point whose vertical and longitudinal channels are `z` and `x`.
+    fn point(&self, z: usize, x: usize) -> PointIso {
+        PointIso {
+            awz: self.aw[z],
+            awx: self.aw[x],
+            awz_rms: self.rms[z],
+            awx_rms: self.rms[x],
+            a_v: total_value(self.rms[x], self.rms[z]),
+            vdv_z: self.vdv[z],
+            vdv_x: self.vdv[x],
+            mtvv_z: self.mtvv[z],
+            mtvv_x: self.mtvv[x],
+            crest_z: self.crest[z],
+            crest_x: self.crest[x],
+        }
     }
 }
 
@@ -132,7 +150,7 @@ impl Outputs {
         let plant = sim.plant();
         let p = &plant.params;
         let mech = &plant.mech;
-        let x = sim.state();
+        let x = sim.mechanics();
         let (q, dq) = (&x[0..3], &x[3..6]);
         let road = sim.road_now();
         let f_s = mech.suspension_force(q, dq);
@@ -144,11 +162,9 @@ impl Outputs {
         }
         let ddq = mech.accelerations(f_s, f_front, f_rear);
         let acc = |pt: Point, axis| mech.point_acceleration(&ddq, pt, axis);
-        let aw = plant.weighted(x);
-        let ch = sim.channels();
-        let tail = sim.off_grid();
-        let feet = point_iso(&ch[0], &ch[1], aw[0], aw[1], tail);
-        let seat = point_iso(&ch[2], &ch[3], aw[2], aw[3], tail);
+        let iso = ChannelIso::new(sim.channels(), sim.weighted(), sim.off_grid());
+        // Channel order of CHANNELS: feet z, feet x, seat z, seat x.
+        let (feet, seat) = (iso.point(0, 1), iso.point(2, 3));
         let health_index = health_index(feet.awx_rms, feet.awz_rms);
         let exposure = if p.health_exposure > 0.0 {
             p.health_exposure

@@ -82,25 +82,6 @@ impl Plant {
         self.systems[0].a.nrows()
     }
 
-    /// The weighted accelerations of every channel from a coupled state.
-    pub fn weighted(&self, x: &[f64]) -> [f64; 4] {
-        let mut filtered = [0.0; 3];
-        for (o, f) in filtered.iter_mut().zip(&self.filters) {
-            *o =
-                f.c.iter()
-                    .zip(&x[f.start..f.end()])
-                    .map(|(c, x)| c * x)
-                    .sum();
-        }
-        self.combine(filtered)
-    }
-
-    /// The weighted accelerations of every channel from the filter outputs.
-    pub fn combine(&self, filtered: [f64; 3]) -> [f64; 4] {
-        self.channel_weights
-            .map(|w| w.iter().zip(&filtered).map(|(w, y)| w * y).sum())
-    }
-
     /// The filter block holding state `row`, if any.
     pub fn block_of(&self, row: usize) -> Option<&FilterBlock> {
         self.filters

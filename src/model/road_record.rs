@@ -59,6 +59,7 @@ impl RoadRecord {
     }
 
     /// Height and slope at distance `s` without forgetting anything.
+    #[inline]
     pub fn lookup(&self, s: f64) -> (f64, f64) {
         // Pieces are few (about a wheelbase's worth); search from the newest.
         let piece = self

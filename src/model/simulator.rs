@@ -4,13 +4,14 @@
 use std::sync::Arc;
 
 use super::dynamics::{ContactMode, RoadSample, MECH};
-use super::metrics::Channel;
+use super::metrics::Channels;
 use super::params::Params;
 use super::plant::Plant;
 use super::road::RoadProfile;
 use super::road_record::RoadRecord;
 use super::snapshot::{Decoder, Encoder};
-use crate::kernel::step_matrices::{StepCache, HERMITE};
+use crate::kernel::step_matrices::{pad, unpad, Padded, StepCache, HERMITE, PADDED};
+use crate::kernel::weighted::{WeightedOutputs, WEIGHTED};
 
 /// Halvings of a step while locating a tyre leaving or meeting the road: contact changes are
 /// resolved to `step / 2^MAX_BISECTIONS` (31 us at the default 2 ms step).
@@ -56,11 +57,14 @@ struct Segment {
 pub struct Simulator {
     plant: Arc<Plant>,
     cache: StepCache,
+    weights: WeightedOutputs,
     road: RoadProfile,
     record: RoadRecord,
-    channels: Vec<Channel>,
-    x: Vec<f64>,
-    scratch: Vec<f64>,
+    channels: Channels<WEIGHTED>,
+    /// The coupled state in the kernels' layout.
+    x: Box<Padded>,
+    /// Where a step writes the next state; swapped with `x` (pointers only) once accepted.
+    next: Box<Padded>,
     mode: ContactMode,
     start_time: f64,
     now: GridTime,
@@ -78,14 +82,13 @@ impl Simulator {
         }
         let plant = Arc::new(Plant::new(params));
         let road = RoadProfile::new(&params.road)?;
-        let channels = (0..4)
-            .map(|_| Channel::new(params.step, MTVV_WINDOW))
-            .collect::<Result<Vec<_>, _>>()?;
+        let channels = Channels::new(params.step, MTVV_WINDOW)?;
         let origin = GridTime { n: 0, frac: 0.0 };
         let mut sim = Simulator {
-            x: vec![0.0; plant.states()],
-            scratch: vec![0.0; plant.states()],
+            x: Box::new([0.0; PADDED]),
+            next: Box::new([0.0; PADDED]),
             cache: StepCache::default(),
+            weights: WeightedOutputs::new(&plant),
             record: RoadRecord::new(0.0, inputs.road_height),
             road,
             channels,
@@ -109,12 +112,9 @@ impl Simulator {
         let x0 = sim
             .plant
             .equilibrium_state(sim.road_now.front, sim.road_now.rear)?;
-        sim.x.copy_from_slice(x0.as_slice());
-        sim.mode = sim.contact_mode(&sim.x, &sim.road_now);
-        let aw = sim.plant.weighted(&sim.x);
-        for (ch, a) in sim.channels.iter_mut().zip(aw) {
-            ch.push(a);
-        }
+        *sim.x = pad(&sim.plant, x0.as_slice());
+        sim.mode = sim.contact_mode(&sim.x[..], &sim.road_now);
+        sim.channels.push(sim.weighted());
         Ok(sim)
     }
 
@@ -138,9 +138,20 @@ impl Simulator {
         self.now.n as f64 * self.params().step + self.now.frac
     }
 
-    /// Current coupled state.
-    pub fn state(&self) -> &[f64] {
-        &self.x
+    /// Current coupled state, in the plant's layout (see [`super::dynamics`]).
+    pub fn state(&self) -> Vec<f64> {
+        unpad(&self.plant, &self.x)
+    }
+
+    /// Current mechanical state: positions, then velocities.
+    pub fn mechanics(&self) -> &[f64] {
+        &self.x[..MECH]
+    }
+
+    /// The weighted accelerations of every ISO channel now, in
+    /// [`super::dynamics::CHANNELS`] order.
+    pub fn weighted(&self) -> [f64; WEIGHTED] {
+        self.weights.of(&self.x)
     }
 
     /// Road under both wheels now.
@@ -148,8 +159,8 @@ impl Simulator {
         self.road_now
     }
 
-    /// The ISO channels in [`super::dynamics::CHANNELS`] order.
-    pub fn channels(&self) -> &[Channel] {
+    /// The ISO channels, in [`super::dynamics::CHANNELS`] order.
+    pub fn channels(&self) -> &Channels<WEIGHTED> {
         &self.channels
     }
 
@@ -176,7 +187,7 @@ impl Simulator {
     /// Writes the dynamic state (everything not derived from the parameters).
     pub fn save(&self, e: &mut Encoder) {
         e.f64(self.start_time);
-        e.f64s(&self.x);
+        e.f64s(&self.state());
         e.u8(self.mode.0);
         save_time(e, self.now);
         save_time(e, self.segment.at);
@@ -187,9 +198,7 @@ impl Simulator {
             e.f64(v);
         }
         self.record.save(e);
-        for ch in &self.channels {
-            ch.save(e);
-        }
+        self.channels.save(e);
     }
 
     /// A ride with `params` continuing from a state written by [`Simulator::save`].
@@ -203,7 +212,7 @@ impl Simulator {
         let inputs = load_inputs(d)?;
         let mut sim = Simulator::new(params, inputs, start_time)?;
         let valid_time = |t: GridTime| t.frac.is_finite() && t.frac >= 0.0 && t.frac < params.step;
-        if x.len() != sim.x.len()
+        if x.len() != sim.plant.states()
             || mode.0 > 3
             || !x.iter().all(|v| v.is_finite())
             || !valid_time(now)
@@ -212,8 +221,7 @@ impl Simulator {
         {
             return Err("FMU state does not fit this model's parameters".into());
         }
-        sim.x = x;
-        sim.mode = mode;
+        *sim.x = pad(&sim.plant, &x);
         sim.now = now;
         sim.segment = Segment {
             at,
@@ -227,9 +235,9 @@ impl Simulator {
             rear_rate: d.f64()?,
         };
         sim.record = RoadRecord::load(d)?;
-        for ch in &mut sim.channels {
-            ch.load(d)?;
-        }
+        sim.channels.load(d)?;
+        // A function of the state just read, so recomputed rather than trusted.
+        sim.mode = sim.contact_mode(&sim.x[..], &sim.road_now);
         Ok(sim)
     }
 
@@ -248,6 +256,8 @@ impl Simulator {
         let slope = self.ext_slope(&inputs, inputs.speed);
         self.record.record(distance, inputs.road_height, slope);
         self.road_now = self.road_at(self.now);
+        // A jump of the external road moves the tyres' contact forces.
+        self.mode = self.contact_mode(&self.x[..], &self.road_now);
         Ok(())
     }
 
@@ -291,11 +301,14 @@ impl Simulator {
     }
 
     /// Seconds from the start of the current input segment to `at`.
+    #[inline(always)]
     fn since_segment(&self, at: GridTime) -> f64 {
-        let cells = at.n as f64 - self.segment.at.n as f64;
+        // Integer difference first: exact, and a cheaper conversion than two from u64.
+        let cells = (at.n - self.segment.at.n) as i64 as f64;
         cells * self.params().step + (at.frac - self.segment.at.frac)
     }
 
+    #[inline(always)]
     fn distance_at(&self, at: GridTime) -> f64 {
         let tau = self.since_segment(at);
         let i = &self.segment.inputs;
@@ -303,6 +316,7 @@ impl Simulator {
     }
 
     /// Slope in distance of the external road held over a segment (0 when standing still).
+    #[inline(always)]
     fn ext_slope(&self, inputs: &Inputs, speed: f64) -> f64 {
         if speed > 0.0 {
             inputs.road_height_rate / speed
@@ -312,6 +326,7 @@ impl Simulator {
     }
 
     /// Road heights and rates under both wheels at a grid time of the current segment.
+    #[inline(always)]
     fn road_at(&self, at: GridTime) -> RoadSample {
         let tau = self.since_segment(at);
         let i = &self.segment.inputs;
@@ -330,6 +345,7 @@ impl Simulator {
     }
 
     /// Which tyres push on the road in a state (always both for the linear model).
+    #[inline(always)]
     fn contact_mode(&self, x: &[f64], road: &RoadSample) -> ContactMode {
         if !self.params().tire_liftoff {
             return ContactMode::BOTH;
@@ -338,6 +354,7 @@ impl Simulator {
         ContactMode::new(front > 0.0, rear > 0.0)
     }
 
+    #[inline(always)]
     fn hermite(a: &RoadSample, b: &RoadSample) -> [f64; HERMITE] {
         [
             a.front,
@@ -352,6 +369,7 @@ impl Simulator {
     }
 
     /// One full internal step from grid point n to n+1.
+    #[inline(always)]
     fn grid_step(&mut self) {
         let next = GridTime {
             n: self.now.n + 1,
@@ -370,12 +388,14 @@ impl Simulator {
     }
 
     /// A step to `target`: within the current cell, or to the next grid point.
+    #[inline(always)]
     fn partial_step(&mut self, target: GridTime) {
         self.step_to(target);
     }
 
     /// Advances from `now` to `target` (at most the end of the current cell), then records a
     /// grid sample if `target` is a grid point.
+    #[inline(always)]
     fn step_to(&mut self, target: GridTime) {
         let h = self.params().step;
         let end = if target.n == self.now.n {
@@ -384,43 +404,93 @@ impl Simulator {
             h
         };
         let road_end = self.road_at(target);
-        self.piece(self.now.frac, end, self.road_now, road_end, 0);
+        let start = self.now.frac;
+        self.mode = self.piece(Piece {
+            a: start,
+            len: end - start,
+            road_a: self.road_now,
+            road_b: road_end,
+            mode: self.mode,
+            depth: 0,
+        });
         self.now = target;
         self.road_now = road_end;
-        self.mode = self.contact_mode(&self.x, &self.road_now);
         if target.frac == 0.0 {
-            let aw = self.plant.weighted(&self.x);
-            for (ch, a) in self.channels.iter_mut().zip(aw) {
-                ch.push(a);
-            }
+            self.channels.push(self.weighted());
             let rear = self.distance() - self.params().wheelbase;
             self.record.forget_before(rear);
         }
     }
 
-    /// Integrates the piece `[a, b]` of the current cell in the contact mode of its start; if a
-    /// tyre leaves or meets the road within it, bisects, down to `step / 2^MAX_BISECTIONS`.
-    fn piece(&mut self, a: f64, b: f64, road_a: RoadSample, road_b: RoadSample, depth: u32) {
-        let h = self.params().step;
-        let mode = self.contact_mode(&self.x, &road_a);
-        let step = if a == 0.0 && b == h {
-            self.cache.full(&self.plant, mode)
-        } else {
-            self.cache.partial(&self.plant, mode, b - a)
-        };
-        step.apply(&self.x, &Self::hermite(&road_a, &road_b), &mut self.scratch);
-        if depth == MAX_BISECTIONS || self.contact_mode(&self.scratch, &road_b) == mode {
-            std::mem::swap(&mut self.x, &mut self.scratch);
-            return;
+    /// Integrates a piece of the current cell in the contact mode at its start; if a tyre
+    /// leaves or meets the road within it, bisects, down to `len / 2^MAX_BISECTIONS`. Returns
+    /// the contact mode at the end.
+    ///
+    /// The halves of a piece have exactly half its length (scaling by 2 is exact), so the
+    /// pieces of a bisected internal step are exact halvings of it with matrices found in O(1).
+    #[inline(always)]
+    fn piece(&mut self, p: Piece) -> ContactMode {
+        let hermite = Self::hermite(&p.road_a, &p.road_b);
+        let step = self.cache.get(&self.plant, p.mode, p.len);
+        if p.depth > 0 {
+            // Inside a bisection the mode is likely to change again: look at the mechanics
+            // alone (a quarter of the work) before stepping everything.
+            let mech = step.apply_mech(&self.x, &hermite);
+            let end = self.contact_mode(&mech, &p.road_b);
+            if p.depth < MAX_BISECTIONS && end != p.mode {
+                return self.bisect(p);
+            }
+            let step = self.cache.get(&self.plant, p.mode, p.len);
+            step.apply(&self.x, &hermite, &mut self.next);
+            std::mem::swap(&mut self.x, &mut self.next);
+            return end;
         }
-        let mid = 0.5 * (a + b);
+        step.apply(&self.x, &hermite, &mut self.next);
+        let end = self.contact_mode(&self.next[..], &p.road_b);
+        if p.depth == MAX_BISECTIONS || end == p.mode {
+            std::mem::swap(&mut self.x, &mut self.next);
+            return end;
+        }
+        self.bisect(p)
+    }
+
+    /// The two halves of a piece in which the contact mode changed (rare: kept out of line).
+    #[inline(never)]
+    fn bisect(&mut self, p: Piece) -> ContactMode {
+        let len = 0.5 * p.len;
+        let mid = p.a + len;
         let road_mid = self.road_at(GridTime {
             n: self.now.n,
             frac: mid,
         });
-        self.piece(a, mid, road_a, road_mid, depth + 1);
-        self.piece(mid, b, road_mid, road_b, depth + 1);
+        let depth = p.depth + 1;
+        let mode = self.piece(Piece {
+            len,
+            road_b: road_mid,
+            depth,
+            ..p
+        });
+        self.piece(Piece {
+            a: mid,
+            len,
+            road_a: road_mid,
+            road_b: p.road_b,
+            mode,
+            depth,
+        })
     }
+}
+
+/// A piece `[a, a + len]` of the current cell, with the road at both ends, the contact mode
+/// at its start and how many bisections led to it.
+#[derive(Clone, Copy, Debug)]
+struct Piece {
+    a: f64,
+    len: f64,
+    road_a: RoadSample,
+    road_b: RoadSample,
+    mode: ContactMode,
+    depth: u32,
 }
 
 fn save_time(e: &mut Encoder, t: GridTime) {

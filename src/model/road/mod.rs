@@ -10,8 +10,8 @@
 //! with quintic Hermite polynomials through the exact node heights, slopes and curvatures, and
 //! returns that interpolant's exact derivative as the slope, in O(1) and without allocation.
 //! The grid is the smallest power of two (at least 8 nodes per shortest wavelength) whose
-//! estimated error is below 1e-7 of the r.m.s. height and 1e-6 of the r.m.s. slope: 2^16 nodes
-//! of 24 bytes, 1.5 MiB, for the default road.
+//! estimated error is below 1e-7 of the r.m.s. height and 1e-6 of the r.m.s. slope: 2^16 cells
+//! of 48 bytes (each cell's six polynomial coefficients), 3 MiB, for the default road.
 
 mod harmonics;
 mod params;
@@ -104,7 +104,7 @@ impl RoadProfile {
     /// Height [m] and slope dz/ds [1] at distance s [m] (any real s, negative too; periodic with
     /// `length`). The slope is the exact derivative of the interpolated height. O(1), no
     /// allocation.
-    #[inline]
+    #[inline(always)]
     pub fn height_and_slope(&self, s: f64) -> (f64, f64) {
         match &self.table {
             Some(table) => table.eval(s),

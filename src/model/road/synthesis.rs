@@ -9,7 +9,7 @@ use rustfft::FftPlanner;
 
 use super::Harmonic;
 
-/// Upper bound on the grid size: 2^22 nodes of 24 bytes, 96 MiB (reached only for
+/// Upper bound on the grid size: 2^22 cells of 48 bytes, 192 MiB (reached only for
 /// `road.length*road.omega_max/(2*pi)` near `harmonics::MAX_HARMONIC_INDEX`).
 const MAX_NODES: usize = 1 << 22;
 
@@ -44,29 +44,48 @@ struct Node {
     d2z: f64,
 }
 
-/// Height, slope and curvature of one road period on `n` uniform nodes, with node `n` repeating
-/// node 0 so that an interval never wraps.
+/// The quintic Hermite interpolant of one cell between two nodes, as the coefficients of the
+/// powers `t^0..t^5` of the position `t` in [0, 1] within the cell. Stored rather than the node
+/// values it is made from: twice the memory, a third fewer operations per evaluation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Cell([f64; 6]);
+
+impl Cell {
+    /// The interpolant through values `z0`, `z1`, first derivatives `d0`, `d1` and second
+    /// derivatives `c0`, `c1` (all with respect to `t`) at `t = 0` and `t = 1`.
+    fn new(z0: f64, d0: f64, c0: f64, z1: f64, d1: f64, c1: f64) -> Cell {
+        let dz = z1 - z0;
+        Cell([
+            z0,
+            d0,
+            0.5 * c0,
+            10.0 * dz - 6.0 * d0 - 4.0 * d1 - 1.5 * c0 + 0.5 * c1,
+            -15.0 * dz + 8.0 * d0 + 7.0 * d1 + 1.5 * c0 - c1,
+            6.0 * dz - 3.0 * (d0 + d1) - 0.5 * (c0 - c1),
+        ])
+    }
+
+    /// Value and derivative with respect to `t` at `t`, in Estrin's scheme (powers `t^2`, `t^4`
+    /// and pairs of coefficients): half the dependent operations of Horner's rule.
+    #[inline(always)]
+    fn eval(&self, t: f64) -> (f64, f64) {
+        let [a0, a1, a2, a3, a4, a5] = self.0;
+        let t2 = t * t;
+        let t4 = t2 * t2;
+        let value = (a0 + a1 * t) + t2 * (a2 + a3 * t) + t4 * (a4 + a5 * t);
+        let derivative = (a1 + 2.0 * a2 * t) + t2 * (3.0 * a3 + 4.0 * a4 * t) + t4 * (5.0 * a5);
+        (value, derivative)
+    }
+}
+
+/// One road period on `n` uniform cells: the quintic Hermite interpolant through the exact
+/// height, slope and curvature at the nodes.
 #[derive(Clone, Debug)]
 pub(super) struct Table {
-    nodes: Arc<[Node]>,
+    cells: Arc<[Cell]>,
     length: f64,
     step: f64,
     inv_step: f64,
-}
-
-/// Quintic Hermite interpolant on the unit cell `t` in [0, 1] through values `z0`, `z1`, first
-/// derivatives `d0`, `d1` and second derivatives `c0`, `c1` (all with respect to `t`): its value
-/// and its exact derivative with respect to `t` at `t`.
-#[inline(always)]
-fn quintic(z0: f64, d0: f64, c0: f64, z1: f64, d1: f64, c1: f64, t: f64) -> (f64, f64) {
-    let dz = z1 - z0;
-    let a2 = 0.5 * c0;
-    let a3 = 10.0 * dz - 6.0 * d0 - 4.0 * d1 - 1.5 * c0 + 0.5 * c1;
-    let a4 = -15.0 * dz + 8.0 * d0 + 7.0 * d1 + 1.5 * c0 - c1;
-    let a5 = 6.0 * dz - 3.0 * (d0 + d1) - 0.5 * (c0 - c1);
-    let value = z0 + t * (d0 + t * (a2 + t * (a3 + t * (a4 + t * a5))));
-    let derivative = d0 + t * (2.0 * a2 + t * (3.0 * a3 + t * (4.0 * a4 + t * 5.0 * a5)));
-    (value, derivative)
 }
 
 /// Interpolation errors of `e^{i*theta*t}` on the unit cell at `t`: `|p(t) - e^{i theta t}|` and
@@ -76,24 +95,24 @@ fn unit_errors(theta: f64, cos_theta: f64, sin_theta: f64, t: f64) -> (f64, f64)
     let theta2 = theta * theta;
     // Real part of the data (1, i theta, -theta^2) at 0 and e^{i theta} times it at 1, then the
     // imaginary part.
-    let (re, dre) = quintic(
+    let (re, dre) = Cell::new(
         1.0,
         0.0,
         -theta2,
         cos_theta,
         -theta * sin_theta,
         -theta2 * cos_theta,
-        t,
-    );
-    let (im, dim) = quintic(
+    )
+    .eval(t);
+    let (im, dim) = Cell::new(
         0.0,
         theta,
         0.0,
         sin_theta,
         theta * cos_theta,
         -theta2 * sin_theta,
-        t,
-    );
+    )
+    .eval(t);
     let (sin_t, cos_t) = (theta * t).sin_cos();
     (
         (re - cos_t).hypot(im - sin_t),
@@ -207,16 +226,14 @@ impl Table {
         let mut scratch = vec![zero; fft.get_inplace_scratch_len()];
         // Per transform r of the batch: z + i*z' and z''.
         let mut bufs = vec![(vec![zero; n0], vec![zero; n0]); batch];
-        // Allocated in place (TrustedLen collect), so the table is never copied.
+        // The nodes, only until the cells are made from them.
         let blank = Node {
             z: 0.0,
             dz: 0.0,
             d2z: 0.0,
         };
-        let mut nodes: Arc<[Node]> = std::iter::repeat_n(blank, n + 1).collect();
-        let Some(table) = Arc::get_mut(&mut nodes) else {
-            unreachable!("a freshly collected Arc is unique")
-        };
+        let mut nodes = vec![blank; n + 1];
+        let table = &mut nodes[..];
         for r0 in (0..k).step_by(batch) {
             for (first, second) in bufs.iter_mut() {
                 first.fill(zero);
@@ -245,12 +262,59 @@ impl Table {
             }
         }
         table[n] = table[0];
+        // Derivatives with respect to the position in the cell, t = (s - s_j) / h.
+        let (h, h2) = (length / n as f64, (length / n as f64).powi(2));
+        let cells: Arc<[Cell]> = nodes
+            .windows(2)
+            .map(|w| {
+                Cell::new(
+                    w[0].z,
+                    w[0].dz * h,
+                    w[0].d2z * h2,
+                    w[1].z,
+                    w[1].dz * h,
+                    w[1].d2z * h2,
+                )
+            })
+            .collect();
         Self {
-            nodes,
+            cells,
             length,
             step: length / n as f64,
             inv_step: n as f64 / length,
         }
+    }
+
+    /// `s` modulo the period, exactly (NaN for non-finite `s`). The remainder of a
+    /// floating-point division is representable, so `s - q*length` with one rounding (a fused
+    /// multiply-add) is exact once `q` is the true quotient; `q` from the rounded division is
+    /// off by at most one, which the correction fixes. (`rem_euclid` gives the same bits through
+    /// a bit-by-bit `fmod`, several times slower; only the sign of a zero may differ.)
+    #[inline]
+    fn reduce(&self, s: f64) -> f64 {
+        if !s.is_finite() || s.abs() >= 1e15 * self.length {
+            // Far beyond any ride: the quotient is not exact in f64 any more.
+            return s.rem_euclid(self.length);
+        }
+        if (0.0..self.length).contains(&s) {
+            return s;
+        }
+        // Truncation rather than floor (a library call on baseline x86-64): off by one for
+        // negative s at most, which the correction below handles as any other rounding.
+        let q = (s / self.length) as i64 as f64;
+        let r = (-q).mul_add(self.length, s);
+        if r < 0.0 {
+            // One period too many; the remainder may round up to `length` itself for tiny
+            // negative s, as `rem_euclid` does (the duplicated last node).
+            return (1.0 - q).mul_add(self.length, s);
+        }
+        if r >= self.length {
+            let next = (-1.0 - q).mul_add(self.length, s);
+            if next >= 0.0 {
+                return next;
+            }
+        }
+        r
     }
 
     /// Grid spacing [m].
@@ -263,34 +327,30 @@ impl Table {
         self.length
     }
 
-    /// Number of grid nodes over one period.
+    /// Number of grid cells (and nodes) over one period.
     pub(super) fn len(&self) -> usize {
-        self.nodes.len() - 1
+        self.cells.len()
     }
 
     /// Height and slope at `s` by quintic Hermite interpolation through the node heights, slopes
     /// and curvatures; the slope is the exact derivative of the interpolated height (C2 across
     /// nodes). Periodic, NaN for non-finite `s`.
-    #[inline]
+    #[inline(always)]
     pub(super) fn eval(&self, s: f64) -> (f64, f64) {
-        // rem_euclid is exact; it may return `length` itself for tiny negative s, which lands
-        // on the duplicated last node.
-        // Within the first period (most rides) no reduction is needed; fmod costs ~60 cycles.
         let r = if (0.0..self.length).contains(&s) {
             s
         } else {
-            s.rem_euclid(self.length)
+            self.reduce(s)
         };
         // Truncation is floor for x >= 0; NaN gives 0 and propagates through t.
-        let j = ((r * self.inv_step) as usize).min(self.len() - 1);
+        // Through u32 (the grid has at most 2^22 nodes): a cheaper conversion than to usize.
+        let j = ((r * self.inv_step) as u32 as usize).min(self.len() - 1);
         // The offset in the cell from r itself, not from r*inv_step - j, which would add a
         // rounding of r/step (~1e-11 of a step on the default grid). With a power-of-two
         // grid of the default length, j*step and the difference are exact. A t a rounding
         // outside [0, 1] is harmless: the interpolant is C2 across nodes.
         let t = (r - j as f64 * self.step) * self.inv_step;
-        let (a, b) = (self.nodes[j], self.nodes[j + 1]);
-        let (h, h2) = (self.step, self.step * self.step);
-        let (z, dz_dt) = quintic(a.z, a.dz * h, a.d2z * h2, b.z, b.dz * h, b.d2z * h2, t);
+        let (z, dz_dt) = self.cells[j].eval(t);
         (z, dz_dt * self.inv_step)
     }
 }
@@ -299,6 +359,33 @@ impl Table {
 mod tests {
     use super::super::{harmonics, RoadParams};
     use super::*;
+
+    /// The fused reduction gives the value of `rem_euclid` (exact for s >= 0, one correct
+    /// rounding below 0; a zero may differ in sign), also right next to multiples of the period.
+    #[test]
+    fn reduce_matches_rem_euclid() {
+        for length in [1000.0, 1083.7, 0.3, 1.0 / 3.0] {
+            let table = Table {
+                cells: Arc::from(vec![Cell([0.0; 6]); 64]),
+                length,
+                step: length / 64.0,
+                inv_step: 64.0 / length,
+            };
+            let mut values = vec![-1e-300, -0.0, -length, -1.083, 5.0e7, -3.3e9, 1e13];
+            for k in [1.0, 2.0, 3.0, 7.0, 1e3, 12345.0, 1e6] {
+                let m = k * length;
+                values.extend([m, -m, m.next_up(), m.next_down(), -m.next_up()]);
+            }
+            for q in 0..20_000 {
+                values.push((q as f64 * 0.618_033_988_749_895).fract() * 5e4 * length - 1e4);
+            }
+            for s in values {
+                let (fast, exact) = (table.reduce(s), s.rem_euclid(length));
+                assert_eq!(fast, exact, "s = {s:e}, length {length}");
+            }
+            assert!(table.reduce(f64::NAN).is_nan());
+        }
+    }
 
     /// Max over many distances of the table error against the direct sum, relative to the
     /// r.m.s. of height and of slope.
