@@ -164,13 +164,11 @@ impl Instance {
         Ok(self.data.sim.as_mut().expect("built above"))
     }
 
-    fn outputs(&mut self) -> Result<Outputs, Failure> {
-        if let Some(o) = self.outputs {
-            return Ok(o);
+    fn outputs(&mut self) -> Result<&Outputs, Failure> {
+        if self.outputs.is_none() {
+            self.outputs = Some(Outputs::of(self.simulator()?));
         }
-        let o = Outputs::of(self.simulator()?);
-        self.outputs = Some(o);
-        Ok(o)
+        Ok(self.outputs.as_ref().expect("computed above"))
     }
 
     /// Reads one variable.
@@ -180,7 +178,7 @@ impl Instance {
             Access::Parameter { get, .. } => get(&self.data.params),
             Access::Calculated(get) => get(&self.data.params),
             Access::Input { get, .. } => Value::Real(get(&self.data.inputs)),
-            Access::Output(get) => get(&self.outputs()?),
+            Access::Output(get) => get(self.outputs()?),
         })
     }
 

@@ -394,7 +394,30 @@ pub static VARIABLES: &[Variable] = &[
 
 /// The variable with a value reference and base type.
 pub fn find(kind: Kind, vr: u32) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.vr == vr && v.kind == kind)
+    let index = *BY_VR.get(vr as usize)?;
+    VARIABLES
+        .get(index as usize)
+        .filter(|v| v.kind == kind && v.vr == vr)
+}
+
+/// Value references are below this bound.
+const VR_LIMIT: usize = 1024;
+
+/// Index in [`VARIABLES`] of every value reference (`u16::MAX`: none), built at compile time:
+/// a lookup per `fmi2Get*`/`fmi2Set*` value is one load, not a search of the table.
+static BY_VR: [u16; VR_LIMIT] = index_by_vr();
+
+const fn index_by_vr() -> [u16; VR_LIMIT] {
+    let mut index = [u16::MAX; VR_LIMIT];
+    let mut i = 0;
+    while i < VARIABLES.len() {
+        let vr = VARIABLES[i].vr as usize;
+        assert!(vr < VR_LIMIT, "value references stay below VR_LIMIT");
+        assert!(index[vr] == u16::MAX, "value references are unique");
+        index[vr] = i as u16;
+        i += 1;
+    }
+    index
 }
 
 /// A unit of the table: name, SI exponents (kg, m, s, rad) where they are integers, display

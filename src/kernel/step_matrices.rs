@@ -253,18 +253,22 @@ fn axpy<const N: usize>(acc: &mut [f64; N], col: &[f64; N], x: f64) {
     }
 }
 
-/// Halvings of the internal step with their own cache entries: `step / 2^d` for
-/// `d = 0..=HALVINGS` (contact-change bisection, and communication steps of half or a quarter
-/// of the internal step).
-pub const HALVINGS: usize = 8;
+/// Steps of `k / PARTS` of the internal step (`k = 1..=PARTS`) have their own cache entries,
+/// found in O(1): contact changes located within an internal step, and communication steps
+/// of a half, a quarter... of it, with their bisections.
+pub const PARTS: u32 = 256;
 
-/// Lazily built step matrices of one instance: the internal step and its halvings in every
-/// contact mode, found in O(1), and other partial steps (communication points off the grid)
-/// in a small cache.
+/// Resolution of step lengths, per internal step (see [`StepCache::get`]): 0.12 ns at 2 ms.
+pub const TICKS: f64 = (1u64 << 24) as f64;
+
+/// Lazily built step matrices of one instance: steps of whole parts of the internal step in
+/// every contact mode, and other partial steps (communication points off the grid) in a small
+/// cache.
 #[derive(Clone, Debug, Default)]
 pub struct StepCache {
-    /// `[mode][d]`: a step of `step / 2^d`.
-    halvings: [[Option<Box<StepMatrices>>; HALVINGS + 1]; 4],
+    /// `[mode * (PARTS + 1) + k]`: a step of `k / PARTS` of the internal step (empty until
+    /// the first step).
+    parts: Vec<Option<Box<StepMatrices>>>,
     partial: Vec<(ContactMode, u64, Box<StepMatrices>)>,
     /// Index in `partial` of the last hit: a master with a fixed off-grid step asks for the
     /// same few lengths in turn.
@@ -277,28 +281,55 @@ const PARTIAL_CACHE: usize = 64;
 
 impl StepCache {
     /// Matrices of a step of length `h` in `mode`.
+    ///
+    /// Lengths are resolved to `step / TICKS` (0.12 ns at the default 2 ms step; `h` at least
+    /// half of that): lengths that
+    /// differ by the rounding of absolute times (1.8e-12 s at 10^4 s) share one entry, so a
+    /// master's fixed off-grid step reuses the same few matrices however long the ride. The
+    /// matrices are those of the resolved length itself, so they never depend on which of the
+    /// nearly equal lengths came first (a restored state continues bit-identically).
     #[inline]
     pub fn get(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &StepMatrices {
-        let step = plant.params.step;
-        // Scaling by a power of two is exact, so the halvings compare exactly.
-        let mut halved = step;
-        for d in 0..=HALVINGS {
-            if h == halved {
-                return self.halvings[mode.0 as usize][d]
-                    .get_or_insert_with(|| Box::new(StepMatrices::new(plant, mode, h)));
-            }
-            halved *= 0.5;
+        let ticks = h / plant.params.step * TICKS;
+        // h > 0: adding 1/2 and truncating rounds (floor/round are library calls on x86-64).
+        let key = (ticks + 0.5) as u64;
+        const TICKS_PER_PART: u64 = TICKS as u64 / PARTS as u64;
+        if key.is_multiple_of(TICKS_PER_PART)
+            && (1..=PARTS as u64).contains(&(key / TICKS_PER_PART))
+        {
+            return self.part(plant, mode, (key / TICKS_PER_PART) as u32);
         }
-        self.partial(plant, mode, h)
+        self.partial(plant, mode, key)
     }
 
-    /// Matrices of a step of arbitrary length `h`.
+    /// Matrices of a step of `k / PARTS` of the internal step, `1 <= k <= PARTS`.
+    #[inline]
+    pub fn part(&mut self, plant: &Plant, mode: ContactMode, k: u32) -> &StepMatrices {
+        assert!(
+            (1..=PARTS).contains(&k),
+            "a whole number of parts of a step"
+        );
+        if self.parts.is_empty() {
+            self.parts.resize_with(4 * (PARTS as usize + 1), || None);
+        }
+        let h = k as f64 / PARTS as f64 * plant.params.step;
+        self.parts[mode.0 as usize * (PARTS as usize + 1) + k as usize]
+            .get_or_insert_with(|| Box::new(StepMatrices::new(plant, mode, h)))
+    }
+
+    /// How many step matrices have been computed and are held.
+    pub fn len(&self) -> usize {
+        self.parts.iter().flatten().count() + self.partial.len()
+    }
+
+    /// True before the first step.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Matrices of a step of `key` ticks, not a whole number of parts.
     #[inline(never)]
-    fn partial(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &StepMatrices {
-        // Lengths that differ by rounding only (a bisected piece computed as b - a) share one
-        // entry: 2^-40 of a step is far below anything the matrices resolve.
-        let scale = (1u64 << 40) as f64;
-        let key = (h / plant.params.step * scale).round() as u64;
+    fn partial(&mut self, plant: &Plant, mode: ContactMode, key: u64) -> &StepMatrices {
         let matches = |e: &(ContactMode, u64, Box<StepMatrices>)| e.0 == mode && e.1 == key;
         let hit = match self.partial.get(self.last_hit) {
             Some(e) if matches(e) => Some(self.last_hit),
@@ -307,10 +338,7 @@ impl StepCache {
         let index = match hit {
             Some(i) => i,
             None => {
-                // Discretise the quantised length itself, so the matrices never depend on which
-                // of the nearly equal lengths came first (a restored state then continues
-                // bit-identically).
-                let h = key as f64 / scale * plant.params.step;
+                let h = key as f64 / TICKS * plant.params.step;
                 if self.partial.len() == PARTIAL_CACHE {
                     self.partial.remove(0);
                 }

@@ -103,6 +103,7 @@ pub struct Mechanics {
     x_cg: f64,
     z_cg: f64,
     cos_alpha: f64,
+    tan_alpha: f64,
     k_fs: f64,
     d_fs: f64,
     k_t: f64,
@@ -134,12 +135,18 @@ impl Mechanics {
             x_cg: p.x_cg,
             z_cg: p.z_cg,
             cos_alpha: p.alpha0.cos(),
+            tan_alpha: p.alpha0.tan(),
             k_fs: p.suspension_k,
             d_fs: p.suspension_d(),
             k_t: p.tire_k,
             d_t: p.tire_d,
             preload: p.preloads(),
         }
+    }
+
+    /// Horizontal component `F_s tan(alpha0)` of a suspension force on the fork [N].
+    pub fn fork_horizontal_force(&self, f_s: f64) -> f64 {
+        f_s * self.tan_alpha
     }
 
     /// Static tyre loads `(front, rear)` [N].

@@ -5,7 +5,8 @@
 
 /// Total vibration value `sqrt(awx^2 + awz^2)` with k = 1 on both axes (standing person).
 pub fn total_value(awx_rms: f64, awz_rms: f64) -> f64 {
-    awx_rms.hypot(awz_rms)
+    // No overflow to guard against (accelerations), so not the slower `hypot`.
+    (awx_rms * awx_rms + awz_rms * awz_rms).sqrt()
 }
 
 /// Lower edges [m/s^2] of the Annex C comfort bands 1..=5 (the bands overlap; the upper edges
@@ -129,7 +130,7 @@ pub fn vdv_zone(vdv: f64) -> i32 {
 }
 
 /// 0 below `lo`, 1 in `[lo, hi]`, 2 above `hi` (NaN gives 0).
-fn zone(x: f64, lo: f64, hi: f64) -> i32 {
+pub fn zone(x: f64, lo: f64, hi: f64) -> i32 {
     if x > hi {
         2
     } else if x >= lo {

@@ -1,7 +1,7 @@
 //! Everything the model reports at a communication point, computed from the simulator state.
 
 use super::dynamics::Axis;
-use super::iso2631::{comfort_category, health_index, total_value};
+use super::iso2631::{comfort_category, health_index, total_value, zone};
 use super::metrics::Channels;
 use super::params::Point;
 use super::simulator::Simulator;
@@ -108,15 +108,17 @@ struct ChannelIso {
 
 impl ChannelIso {
     fn new(ch: &Channels<WEIGHTED>, aw: [f64; WEIGHTED], tail: f64) -> Self {
-        let (rms, vdv, crest) = if tail > 0.0 {
+        let (rms, vdv, peak) = if tail > 0.0 {
             (
                 ch.rms_with_tail(aw, tail),
                 ch.vdv_with_tail(aw, tail),
-                ch.crest_with_tail(aw, tail),
+                ch.peak_with_tail(aw),
             )
         } else {
-            (ch.rms(), ch.vdv(), ch.crest())
+            (ch.rms(), ch.vdv(), ch.peak())
         };
+        // The crest factor from the r.m.s. just computed (as `Channels::crest` does).
+        let crest = std::array::from_fn(|i| if rms[i] > 0.0 { peak[i] / rms[i] } else { 0.0 });
         ChannelIso {
             aw,
             rms,
@@ -183,7 +185,7 @@ impl Outputs {
             comfort_index: feet.a_v,
             comfort_category: comfort_category(feet.a_v),
             health_index,
-            health_zone: p.health.zone(health_index, exposure),
+            health_zone: zone(health_index, health_lower, health_upper),
             health_lower,
             health_upper,
             feet,
@@ -199,7 +201,7 @@ impl Outputs {
             tire_front_contact: front_contact,
             tire_rear_contact: rear_contact,
             suspension_force: f_s,
-            fork_horizontal_force: f_s * p.alpha0.tan(),
+            fork_horizontal_force: mech.fork_horizontal_force(f_s),
             distance: sim.distance(),
             road_front: road.front,
             road_rear: road.rear,

@@ -10,7 +10,7 @@ use super::plant::Plant;
 use super::road::RoadProfile;
 use super::road_record::RoadRecord;
 use super::snapshot::{Decoder, Encoder};
-use crate::kernel::step_matrices::{pad, unpad, Padded, StepCache, HERMITE, PADDED};
+use crate::kernel::step_matrices::{pad, unpad, Padded, StepCache, HERMITE, PADDED, TICKS};
 use crate::kernel::weighted::{WeightedOutputs, WEIGHTED};
 
 /// Halvings of a step while locating a tyre leaving or meeting the road: contact changes are
@@ -18,8 +18,9 @@ use crate::kernel::weighted::{WeightedOutputs, WEIGHTED};
 pub const MAX_BISECTIONS: u32 = 6;
 /// ISO 2631-1 running r.m.s. window for the MTVV [s].
 pub const MTVV_WINDOW: f64 = 1.0;
-/// Communication points closer than this fraction of a step to a grid point are on it.
-const GRID_SNAP: f64 = 1e-9;
+/// Communication points closer than this fraction of a step to a grid point are on it: half
+/// the resolution of step lengths ([`TICKS`]), 0.06 ns at the default 2 ms.
+const GRID_SNAP: f64 = 0.5 / TICKS;
 
 /// Inputs held over a communication step, with optional first derivatives (FMI input
 /// interpolation).
@@ -286,17 +287,19 @@ impl Simulator {
     fn grid_time(&self, elapsed: f64) -> GridTime {
         let h = self.params().step;
         let cells = elapsed / h;
-        let nearest = cells.round();
-        if (cells - nearest).abs() <= GRID_SNAP {
+        // Conversions rather than floor/round, which are library calls on baseline x86-64
+        // (elapsed >= 0: truncation is floor, adding 1/2 rounds).
+        let nearest = (cells + 0.5) as u64;
+        if (cells - nearest as f64).abs() <= GRID_SNAP {
             return GridTime {
-                n: nearest as u64,
+                n: nearest,
                 frac: 0.0,
             };
         }
-        let n = cells.floor();
+        let n = cells as u64;
         GridTime {
-            n: n as u64,
-            frac: (elapsed - n * h).clamp(0.0, h),
+            n,
+            frac: (elapsed - n as f64 * h).clamp(0.0, h),
         }
     }
 
@@ -430,6 +433,10 @@ impl Simulator {
     /// pieces of a bisected internal step are exact halvings of it with matrices found in O(1).
     #[inline(always)]
     fn piece(&mut self, p: Piece) -> ContactMode {
+        if p.len * TICKS < 0.5 * self.params().step {
+            // Shorter than step lengths resolve (two communication points a rounding apart).
+            return p.mode;
+        }
         let hermite = Self::hermite(&p.road_a, &p.road_b);
         let step = self.cache.get(&self.plant, p.mode, p.len);
         if p.depth > 0 {
@@ -542,4 +549,33 @@ pub fn check_inputs(i: &Inputs) -> Result<(), String> {
         ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A master's 1 ms steps far into a ride (its times rounded at 1e-11 s) keep using the
+    /// same cached matrices: never a new discretisation per step.
+    #[test]
+    fn off_grid_steps_reuse_matrices_deep_into_a_ride() {
+        let inputs = Inputs {
+            speed: 5.0,
+            ..Default::default()
+        };
+        let linear = Params {
+            tire_liftoff: false,
+            ..Params::default()
+        };
+        let mut sim = Simulator::new(&linear, inputs, 0.0).unwrap();
+        let h = sim.params().step;
+        sim.now.n = (2e5 / h) as u64; // 200,000 s: ulp 2.9e-11 s
+        let start = sim.time();
+        for k in 0..2000 {
+            let t = start + k as f64 * 1e-3;
+            sim.advance(t + 1e-3 - sim.time()).unwrap();
+            assert!((sim.time() - (t + 1e-3)).abs() < 1e-10, "step {k}");
+        }
+        assert!(sim.cache.len() <= 2, "{} matrices", sim.cache.len());
+    }
 }

@@ -86,6 +86,14 @@ pub(super) struct Table {
     length: f64,
     step: f64,
     inv_step: f64,
+    /// `length` has at most 21 significant bits (1000 has 7), so `q * length` is exact for
+    /// `|q| < 2^32` and the reduction needs no fused multiply-add.
+    short_length: bool,
+}
+
+/// True when `x` has at most 21 significant bits.
+fn short_significand(x: f64) -> bool {
+    (x.to_bits() & ((1u64 << 52) - 1)).trailing_zeros() >= 32
 }
 
 /// Interpolation errors of `e^{i*theta*t}` on the unit cell at `t`: `|p(t) - e^{i theta t}|` and
@@ -282,14 +290,16 @@ impl Table {
             length,
             step: length / n as f64,
             inv_step: n as f64 / length,
+            short_length: short_significand(length),
         }
     }
 
     /// `s` modulo the period, exactly (NaN for non-finite `s`). The remainder of a
-    /// floating-point division is representable, so `s - q*length` with one rounding (a fused
-    /// multiply-add) is exact once `q` is the true quotient; `q` from the rounded division is
-    /// off by at most one, which the correction fixes. (`rem_euclid` gives the same bits through
-    /// a bit-by-bit `fmod`, several times slower; only the sign of a zero may differ.)
+    /// floating-point division is representable, so `s - q*length` with one rounding (of an
+    /// exact product, or a fused multiply-add) is exact once `q` is the true quotient; `q` from
+    /// the rounded division is off by at most one, which the correction fixes. (`rem_euclid`
+    /// gives the same value through a bit-by-bit `fmod`, several times slower; only the sign of
+    /// a zero may differ.)
     #[inline]
     fn reduce(&self, s: f64) -> f64 {
         if !s.is_finite() || s.abs() >= 1e15 * self.length {
@@ -302,14 +312,24 @@ impl Table {
         // Truncation rather than floor (a library call on baseline x86-64): off by one for
         // negative s at most, which the correction below handles as any other rounding.
         let q = (s / self.length) as i64 as f64;
-        let r = (-q).mul_add(self.length, s);
+        // A fused multiply-add is a library call on baseline x86-64: avoided where the product
+        // is exact anyway.
+        let exact_product = self.short_length && s.abs() < 4e9 * self.length;
+        let minus = |q: f64| {
+            if exact_product {
+                s - q * self.length
+            } else {
+                (-q).mul_add(self.length, s)
+            }
+        };
+        let r = minus(q);
         if r < 0.0 {
             // One period too many; the remainder may round up to `length` itself for tiny
             // negative s, as `rem_euclid` does (the duplicated last node).
-            return (1.0 - q).mul_add(self.length, s);
+            return minus(q - 1.0);
         }
         if r >= self.length {
-            let next = (-1.0 - q).mul_add(self.length, s);
+            let next = minus(q + 1.0);
             if next >= 0.0 {
                 return next;
             }
@@ -364,12 +384,15 @@ mod tests {
     /// rounding below 0; a zero may differ in sign), also right next to multiples of the period.
     #[test]
     fn reduce_matches_rem_euclid() {
-        for length in [1000.0, 1083.7, 0.3, 1.0 / 3.0] {
+        assert!(short_significand(1000.0) && short_significand(0.5));
+        assert!(!short_significand(1083.7) && !short_significand(0.3));
+        for length in [1000.0, 1083.7, 0.3, 1.0 / 3.0, 1024.0, 999.5] {
             let table = Table {
                 cells: Arc::from(vec![Cell([0.0; 6]); 64]),
                 length,
                 step: length / 64.0,
                 inv_step: 64.0 / length,
+                short_length: short_significand(length),
             };
             let mut values = vec![-1e-300, -0.0, -length, -1.083, 5.0e7, -3.3e9, 1e13];
             for k in [1.0, 2.0, 3.0, 7.0, 1e3, 12345.0, 1e6] {
