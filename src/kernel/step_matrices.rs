@@ -290,6 +290,15 @@ impl StepCache {
     /// nearly equal lengths came first (a restored state continues bit-identically).
     #[inline]
     pub fn get(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &StepMatrices {
+        // The internal step and its halvings compare exactly (scaling by 2 is exact): no
+        // division on the common paths.
+        let mut halved = plant.params.step;
+        for d in 0..=PARTS.trailing_zeros() {
+            if h == halved {
+                return self.part(plant, mode, PARTS >> d);
+            }
+            halved *= 0.5;
+        }
         let ticks = h / plant.params.step * TICKS;
         // h > 0: adding 1/2 and truncating rounds (floor/round are library calls on x86-64).
         let key = (ticks + 0.5) as u64;
