@@ -274,9 +274,9 @@ fn iso_paper_ratio_is_sqrt_2pi() {
     assert!((iso.variance() / paper.variance() / (2.0 * PI) - 1.0).abs() < 1e-12);
 }
 
-#[test]
-fn interpolation_matches_direct_sum() {
-    let rough = RoadParams {
+/// A short, rough road with paper amplitudes and many harmonics per metre.
+fn rough_road() -> RoadParams {
+    RoadParams {
         phi0: 512e-6,
         seed: 7,
         amplitude: AmplitudeConvention::Paper,
@@ -284,7 +284,12 @@ fn interpolation_matches_direct_sum() {
         omega_min: 0.1,
         omega_max: 20.0,
         waviness: 1.5,
-    };
+    }
+}
+
+#[test]
+fn interpolation_matches_direct_sum() {
+    let rough = rough_road();
     let tiny = RoadParams {
         length: 1.0,
         omega_min: TAU,
@@ -336,15 +341,7 @@ fn interpolation_matches_direct_sum() {
 /// are continuous across the nodes.
 #[test]
 fn slope_is_derivative_of_interpolated_height() {
-    let rough = RoadParams {
-        phi0: 512e-6,
-        seed: 7,
-        amplitude: AmplitudeConvention::Paper,
-        length: 250.0,
-        omega_min: 0.1,
-        omega_max: 20.0,
-        waviness: 1.5,
-    };
+    let rough = rough_road();
     for (name, params) in [("default", RoadParams::default()), ("rough", rough)] {
         let road = RoadProfile::new(&params).unwrap();
         let (rms_z, rms_dz) = (road.variance().sqrt(), slope_rms(&road));

@@ -264,10 +264,9 @@ pub const TICKS: f64 = (1u64 << 24) as f64;
 /// Lazily built step matrices of one instance: steps of whole parts of the internal step in
 /// every contact mode, and other partial steps (communication points off the grid) in a small
 /// cache.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct StepCache {
-    /// `[mode * (PARTS + 1) + k]`: a step of `k / PARTS` of the internal step (empty until
-    /// the first step).
+    /// `[mode * (PARTS + 1) + k]`: a step of `k / PARTS` of the internal step.
     parts: Vec<Option<Box<StepMatrices>>>,
     partial: Vec<(ContactMode, u64, Box<StepMatrices>)>,
     /// Index in `partial` of the last hit: a master with a fixed off-grid step asks for the
@@ -279,7 +278,24 @@ pub struct StepCache {
 /// through, and their bisections.
 const PARTIAL_CACHE: usize = 64;
 
+impl Default for StepCache {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl StepCache {
+    /// An empty cache (no matrices computed yet).
+    pub fn new() -> Self {
+        StepCache {
+            parts: std::iter::repeat_with(|| None)
+                .take(4 * (PARTS as usize + 1))
+                .collect(),
+            partial: Vec::new(),
+            last_hit: 0,
+        }
+    }
+
     /// Matrices of a step of length `h` in `mode`.
     ///
     /// Lengths are resolved to `step / TICKS` (0.12 ns at the default 2 ms step; `h` at least
@@ -318,9 +334,6 @@ impl StepCache {
             (1..=PARTS).contains(&k),
             "a whole number of parts of a step"
         );
-        if self.parts.is_empty() {
-            self.parts.resize_with(4 * (PARTS as usize + 1), || None);
-        }
         let h = k as f64 / PARTS as f64 * plant.params.step;
         self.parts[mode.0 as usize * (PARTS as usize + 1) + k as usize]
             .get_or_insert_with(|| Box::new(StepMatrices::new(plant, mode, h)))

@@ -307,7 +307,8 @@ fn fourth_root(x: f64) -> f64 {
     x.max(0.0).sqrt().sqrt()
 }
 
-fn crest(peak: f64, rms: f64) -> f64 {
+/// Crest factor `peak / rms` (0 if rms is 0).
+pub fn crest(peak: f64, rms: f64) -> f64 {
     if rms > 0.0 {
         peak / rms
     } else {

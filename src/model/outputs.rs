@@ -2,7 +2,7 @@
 
 use super::dynamics::Axis;
 use super::iso2631::{comfort_category, health_index, total_value, zone};
-use super::metrics::Channels;
+use super::metrics::{crest, Channels};
 use super::params::Point;
 use super::simulator::Simulator;
 use crate::kernel::weighted::WEIGHTED;
@@ -117,8 +117,8 @@ impl ChannelIso {
         } else {
             (ch.rms(), ch.vdv(), ch.peak())
         };
-        // The crest factor from the r.m.s. just computed (as `Channels::crest` does).
-        let crest = std::array::from_fn(|i| if rms[i] > 0.0 { peak[i] / rms[i] } else { 0.0 });
+        // The crest factor from the r.m.s. just computed.
+        let crest = std::array::from_fn(|i| crest(peak[i], rms[i]));
         ChannelIso {
             aw,
             rms,

@@ -4,8 +4,8 @@
 use nalgebra::DVector;
 
 use super::dynamics::{
-    coupled_system, filter_weights, ContactMode, LinearSystem, Mechanics, Site, CHANNELS, FILTERS,
-    MECH,
+    coupled_system, filter_weights, ContactMode, LinearSystem, Mechanics, RoadSample, Site,
+    CHANNELS, FILTERS, MECH,
 };
 use super::params::Params;
 use super::weighting::state_space;
@@ -80,6 +80,16 @@ impl Plant {
     /// Size of the coupled state.
     pub fn states(&self) -> usize {
         self.systems[0].a.nrows()
+    }
+
+    /// Which tyres push on the road in a state (always both for the linear model).
+    #[inline(always)]
+    pub fn contact_mode(&self, x: &[f64], road: &RoadSample) -> ContactMode {
+        if !self.params.tire_liftoff {
+            return ContactMode::BOTH;
+        }
+        let (front, rear) = self.mech.contact_forces(&x[0..3], &x[3..MECH], road);
+        ContactMode::new(front > 0.0, rear > 0.0)
     }
 
     /// The filter block holding state `row`, if any.

@@ -88,7 +88,7 @@ impl Simulator {
         let mut sim = Simulator {
             x: Box::new([0.0; PADDED]),
             next: Box::new([0.0; PADDED]),
-            cache: StepCache::default(),
+            cache: StepCache::new(),
             weights: WeightedOutputs::new(&plant),
             record: RoadRecord::new(0.0, inputs.road_height),
             road,
@@ -114,7 +114,7 @@ impl Simulator {
             .plant
             .equilibrium_state(sim.road_now.front, sim.road_now.rear)?;
         *sim.x = pad(&sim.plant, x0.as_slice());
-        sim.mode = sim.contact_mode(&sim.x[..], &sim.road_now);
+        sim.mode = sim.plant.contact_mode(&sim.x[..], &sim.road_now);
         sim.channels.push(sim.weighted());
         Ok(sim)
     }
@@ -238,7 +238,7 @@ impl Simulator {
         sim.record = RoadRecord::load(d)?;
         sim.channels.load(d)?;
         // A function of the state just read, so recomputed rather than trusted.
-        sim.mode = sim.contact_mode(&sim.x[..], &sim.road_now);
+        sim.mode = sim.plant.contact_mode(&sim.x[..], &sim.road_now);
         Ok(sim)
     }
 
@@ -258,7 +258,7 @@ impl Simulator {
         self.record.record(distance, inputs.road_height, slope);
         self.road_now = self.road_at(self.now);
         // A jump of the external road moves the tyres' contact forces.
-        self.mode = self.contact_mode(&self.x[..], &self.road_now);
+        self.mode = self.plant.contact_mode(&self.x[..], &self.road_now);
         Ok(())
     }
 
@@ -347,16 +347,6 @@ impl Simulator {
         }
     }
 
-    /// Which tyres push on the road in a state (always both for the linear model).
-    #[inline(always)]
-    fn contact_mode(&self, x: &[f64], road: &RoadSample) -> ContactMode {
-        if !self.params().tire_liftoff {
-            return ContactMode::BOTH;
-        }
-        let (front, rear) = self.plant.mech.contact_forces(&x[0..3], &x[3..MECH], road);
-        ContactMode::new(front > 0.0, rear > 0.0)
-    }
-
     #[inline(always)]
     fn hermite(a: &RoadSample, b: &RoadSample) -> [f64; HERMITE] {
         [
@@ -443,17 +433,16 @@ impl Simulator {
             // Inside a bisection the mode is likely to change again: look at the mechanics
             // alone (a quarter of the work) before stepping everything.
             let mech = step.apply_mech(&self.x, &hermite);
-            let end = self.contact_mode(&mech, &p.road_b);
+            let end = self.plant.contact_mode(&mech, &p.road_b);
             if p.depth < MAX_BISECTIONS && end != p.mode {
                 return self.bisect(p);
             }
-            let step = self.cache.get(&self.plant, p.mode, p.len);
             step.apply(&self.x, &hermite, &mut self.next);
             std::mem::swap(&mut self.x, &mut self.next);
             return end;
         }
         step.apply(&self.x, &hermite, &mut self.next);
-        let end = self.contact_mode(&self.next[..], &p.road_b);
+        let end = self.plant.contact_mode(&self.next[..], &p.road_b);
         if p.depth == MAX_BISECTIONS || end == p.mode {
             std::mem::swap(&mut self.x, &mut self.next);
             return end;
