@@ -122,7 +122,6 @@ impl StepMatrices {
         #[cfg(target_arch = "x86_64")]
         match self.isa {
             // SAFETY: `isa` comes from `Isa::detect`, which saw these features on this CPU.
-            Isa::Avx512 => unsafe { apply_avx512(self, x, hermite, out) },
             Isa::Avx2 => unsafe { apply_avx2(self, x, hermite, out) },
             Isa::Portable => apply_body(self, x, hermite, out),
         }
@@ -137,23 +136,12 @@ impl StepMatrices {
         #[cfg(target_arch = "x86_64")]
         match self.isa {
             // SAFETY: `isa` comes from `Isa::detect`, which saw these features on this CPU.
-            Isa::Avx512 => unsafe { mech_avx512(self, x, hermite) },
             Isa::Avx2 => unsafe { mech_avx2(self, x, hermite) },
             Isa::Portable => mech_body(self, x, hermite),
         }
         #[cfg(not(target_arch = "x86_64"))]
         mech_body(self, x, hermite)
     }
-}
-
-/// [`apply_body`] compiled for 512-bit vectors.
-///
-/// # Safety
-/// The CPU must support AVX-512F and FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,fma")]
-unsafe fn apply_avx512(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE], out: &mut Padded) {
-    apply_body(m, x, hermite, out)
 }
 
 /// [`apply_body`] compiled for 256-bit vectors.
@@ -164,16 +152,6 @@ unsafe fn apply_avx512(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE], o
 #[target_feature(enable = "avx2,fma")]
 unsafe fn apply_avx2(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE], out: &mut Padded) {
     apply_body(m, x, hermite, out)
-}
-
-/// [`mech_body`] compiled for 512-bit vectors.
-///
-/// # Safety
-/// The CPU must support AVX-512F and FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,fma")]
-unsafe fn mech_avx512(m: &StepMatrices, x: &Padded, hermite: &[f64; HERMITE]) -> Column {
-    mech_body(m, x, hermite)
 }
 
 /// [`mech_body`] compiled for 256-bit vectors.
@@ -400,7 +378,6 @@ mod tests {
         let isas = match Isa::detect() {
             Isa::Portable => vec![Isa::Portable],
             Isa::Avx2 => vec![Isa::Portable, Isa::Avx2],
-            Isa::Avx512 => vec![Isa::Portable, Isa::Avx2, Isa::Avx512],
         };
         for isa in isas {
             let wide = StepMatrices { isa, ..m.clone() };

@@ -42,7 +42,7 @@ impl WeightedOutputs {
         #[cfg(target_arch = "x86_64")]
         match self.isa {
             // SAFETY: `isa` comes from `Isa::detect`, which saw these features on this CPU.
-            Isa::Avx512 | Isa::Avx2 => return unsafe { of_avx2(self, x) },
+            Isa::Avx2 => return unsafe { of_avx2(self, x) },
             Isa::Portable => {}
         }
         of_body(self, x)
