@@ -7,7 +7,7 @@
 //! the real states), so every inner loop is a fixed-length `axpy` on whole vectors and every
 //! block is read and written in one piece.
 
-use crate::model::discretize::discretize;
+use crate::model::discretize::{discretize, discretize_ladder, Discrete};
 use crate::model::dynamics::{ContactMode, FILTERS, MECH};
 use crate::model::plant::Plant;
 
@@ -76,7 +76,21 @@ impl StepMatrices {
     /// Exact discretisation of `plant` in `mode` over a step `h`.
     pub fn new(plant: &Plant, mode: ContactMode, h: f64) -> Self {
         let sys = &plant.systems[mode.0 as usize];
-        let d = discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h);
+        Self::of(plant, &discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h))
+    }
+
+    /// The exact discretisations over `h, h/2, ..., h/2^levels`, in that order, from one
+    /// matrix exponential ([`discretize_ladder`]).
+    pub fn ladder(plant: &Plant, mode: ContactMode, h: f64, levels: u32) -> Vec<Self> {
+        let sys = &plant.systems[mode.0 as usize];
+        discretize_ladder(&sys.a, &sys.b, &sys.bd, &sys.bc, h, levels)
+            .iter()
+            .map(|d| Self::of(plant, d))
+            .collect()
+    }
+
+    /// The kernel layout of a discretisation of `plant`.
+    fn of(plant: &Plant, d: &Discrete) -> Self {
         // discretize() orders the road columns per input [u0, du0, u1, du1], inputs front, rear,
         // which is the order of the Hermite vector.
         let block = |start: usize, len: usize, own: bool| {
@@ -306,15 +320,33 @@ impl StepCache {
     }
 
     /// Matrices of a step of `k / PARTS` of the internal step, `1 <= k <= PARTS`.
+    ///
+    /// The internal step and its halvings (`k` a power of two) are all made at once, the
+    /// first time one is needed in a mode ([`StepMatrices::ladder`]): a bisected step uses
+    /// several, and so each of them always comes from the same computation.
     #[inline]
     pub fn part(&mut self, plant: &Plant, mode: ContactMode, k: u32) -> &StepMatrices {
         assert!(
             (1..=PARTS).contains(&k),
             "a whole number of parts of a step"
         );
-        let h = k as f64 / PARTS as f64 * plant.params.step;
-        self.parts[mode.0 as usize * (PARTS as usize + 1) + k as usize]
-            .get_or_insert_with(|| Box::new(StepMatrices::new(plant, mode, h)))
+        let row = mode.0 as usize * (PARTS as usize + 1);
+        if self.parts[row + k as usize].is_none() {
+            let step = plant.params.step;
+            if k.is_power_of_two() {
+                let levels = PARTS.trailing_zeros();
+                let ladder = StepMatrices::ladder(plant, mode, step, levels);
+                for (d, m) in (0..=levels).zip(ladder) {
+                    self.parts[row + (PARTS >> d) as usize] = Some(Box::new(m));
+                }
+            } else {
+                let h = k as f64 / PARTS as f64 * step;
+                self.parts[row + k as usize] = Some(Box::new(StepMatrices::new(plant, mode, h)));
+            }
+        }
+        self.parts[row + k as usize]
+            .as_deref()
+            .expect("computed above")
     }
 
     /// How many step matrices have been computed and are held.

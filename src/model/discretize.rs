@@ -40,55 +40,112 @@ pub fn discretize(
     bc: &DVector<f64>,
     h: f64,
 ) -> Discrete {
-    let n = a.nrows();
-    let m = b.ncols();
-    assert!(a.is_square() && b.nrows() == n && bd.nrows() == n && bd.ncols() == m);
-    assert!(bc.nrows() == n && h > 0.0);
-    // Forcing columns W = [B | Bd | bc]; a chain of four integrators per column turns the
-    // exponential of the augmented matrix into Gamma_k W / k!, Gamma_k = ∫ e^{A(h-s)} s^k ds.
-    let w = 2 * m + 1;
-    let size = n + 4 * w;
-    let mut aug = DMatrix::<f64>::zeros(size, size);
-    aug.view_mut((0, 0), (n, n)).copy_from(a);
-    let block = |k: usize| n + k * w; // start of the chain level holding s^k/k!
-    for col in 0..w {
-        let forcing = if col < m {
-            b.column(col).clone_owned()
-        } else if col < 2 * m {
-            bd.column(col - m).clone_owned()
-        } else {
-            bc.clone_owned()
-        };
-        aug.view_mut((0, block(0) + col), (n, 1))
-            .copy_from(&forcing);
-        for k in 0..3 {
-            aug[(block(k) + col, block(k + 1) + col)] = 1.0;
-        }
+    assert!(h > 0.0);
+    let aug = Augmented::new(a, b, bd, bc);
+    aug.discrete(&(&aug.matrix * h).exp(), h)
+}
+
+/// The discretisations over `h, h/2, ..., h/2^levels` (in that order), from one matrix
+/// exponential at the shortest length squared up: `exp(M 2t) = exp(M t)^2` holds for the
+/// augmented matrix `M`, inputs included, so each is the exact discretisation of its own
+/// length, with the rounding of an exponential that squares up internally the same way
+/// (within 1e-12 of the largest entry of a direct one, tested). A step bisected to locate a
+/// contact change needs several of these: all of them cost about as much as one exponential.
+pub fn discretize_ladder(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    bd: &DMatrix<f64>,
+    bc: &DVector<f64>,
+    h: f64,
+    levels: u32,
+) -> Vec<Discrete> {
+    assert!(h > 0.0 && levels <= 30);
+    let aug = Augmented::new(a, b, bd, bc);
+    let mut len = h / (1u64 << levels) as f64;
+    let mut e = (&aug.matrix * len).exp();
+    let mut out = vec![aug.discrete(&e, len)];
+    for _ in 0..levels {
+        e = &e * &e;
+        len *= 2.0;
+        out.push(aug.discrete(&e, len));
     }
-    let e = (aug * h).exp();
-    let phi = e.view((0, 0), (n, n)).clone_owned();
-    // gamma(k, col) = Gamma_k W[:, col]
-    let factorial = [1.0, 1.0, 2.0, 6.0];
-    let gamma = |k: usize, col: usize| e.column(block(k) + col).rows(0, n) * factorial[k];
-    let t = hermite_to_monomial(h);
-    let mut g = DMatrix::<f64>::zeros(n, 4 * m);
-    for j in 0..m {
-        // x(h) gains sum_k c_k (Gamma_k b_j + k Gamma_{k-1} bd_j).
-        for (k, row) in t.iter().enumerate() {
-            let mut per_coeff = gamma(k, j);
-            if k > 0 {
-                per_coeff += gamma(k - 1, m + j) * k as f64;
+    out.reverse();
+    out
+}
+
+/// `x' = A x + B u + Bd u' + bc` with polynomial inputs as one autonomous system.
+struct Augmented {
+    matrix: DMatrix<f64>,
+    /// States.
+    n: usize,
+    /// Inputs.
+    m: usize,
+}
+
+impl Augmented {
+    /// `a` is `n x n`, `b` and `bd` are `n x m`, `bc` has `n` rows.
+    fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, bd: &DMatrix<f64>, bc: &DVector<f64>) -> Self {
+        let n = a.nrows();
+        let m = b.ncols();
+        assert!(a.is_square() && b.nrows() == n && bd.nrows() == n && bd.ncols() == m);
+        assert!(bc.nrows() == n);
+        // Forcing columns W = [B | Bd | bc]; a chain of four integrators per column turns the
+        // exponential of the augmented matrix into Gamma_k W / k!, Gamma_k = ∫ e^{A(h-s)} s^k ds.
+        let w = 2 * m + 1;
+        let size = n + 4 * w;
+        let mut matrix = DMatrix::<f64>::zeros(size, size);
+        matrix.view_mut((0, 0), (n, n)).copy_from(a);
+        for col in 0..w {
+            let forcing = if col < m {
+                b.column(col).clone_owned()
+            } else if col < 2 * m {
+                bd.column(col - m).clone_owned()
+            } else {
+                bc.clone_owned()
+            };
+            matrix
+                .view_mut((0, Self::level(n, m, 0) + col), (n, 1))
+                .copy_from(&forcing);
+            for k in 0..3 {
+                matrix[(Self::level(n, m, k) + col, Self::level(n, m, k + 1) + col)] = 1.0;
             }
-            for (i, &tk) in row.iter().enumerate() {
-                if tk != 0.0 {
-                    let mut dst = g.column_mut(4 * j + i);
-                    dst.axpy(tk, &per_coeff, 1.0);
+        }
+        Augmented { matrix, n, m }
+    }
+
+    /// Start of the chain level holding `s^k/k!`.
+    fn level(n: usize, m: usize, k: usize) -> usize {
+        n + k * (2 * m + 1)
+    }
+
+    /// The step of length `h` from `e = exp(matrix * h)`.
+    fn discrete(&self, e: &DMatrix<f64>, h: f64) -> Discrete {
+        let (n, m) = (self.n, self.m);
+        let phi = e.view((0, 0), (n, n)).clone_owned();
+        // gamma(k, col) = Gamma_k W[:, col]
+        let factorial = [1.0, 1.0, 2.0, 6.0];
+        let gamma =
+            |k: usize, col: usize| e.column(Self::level(n, m, k) + col).rows(0, n) * factorial[k];
+        let t = hermite_to_monomial(h);
+        let mut g = DMatrix::<f64>::zeros(n, 4 * m);
+        for j in 0..m {
+            // x(h) gains sum_k c_k (Gamma_k b_j + k Gamma_{k-1} bd_j).
+            for (k, row) in t.iter().enumerate() {
+                let mut per_coeff = gamma(k, j);
+                if k > 0 {
+                    per_coeff += gamma(k - 1, m + j) * k as f64;
+                }
+                for (i, &tk) in row.iter().enumerate() {
+                    if tk != 0.0 {
+                        let mut dst = g.column_mut(4 * j + i);
+                        dst.axpy(tk, &per_coeff, 1.0);
+                    }
                 }
             }
         }
+        let gc = gamma(0, 2 * m).clone_owned();
+        Discrete { phi, g, gc }
     }
-    let gc = gamma(0, 2 * m).clone_owned();
-    Discrete { phi, g, gc }
 }
 
 #[cfg(test)]
@@ -167,5 +224,46 @@ mod tests {
             }
         }
         assert!((x[0] - y[0]).abs() < 1e-10 && (x[1] - y[1]).abs() < 1e-8);
+    }
+
+    /// A squared-up ladder holds the discretisations of their own lengths: two oscillators
+    /// (one stiff, one soft), two inputs, a constant forcing.
+    #[test]
+    fn ladder_matches_direct_discretisations() {
+        let a = DMatrix::from_row_slice(
+            4,
+            4,
+            &[
+                0.0, 1.0, 0.0, 0.0, //
+                -4e5, -300.0, 2e3, 10.0, //
+                0.0, 0.0, 0.0, 1.0, //
+                2e3, 10.0, -900.0, -3.0,
+            ],
+        );
+        let b = DMatrix::from_row_slice(4, 2, &[0.0, 0.0, 4e5, 0.0, 0.0, 0.0, 0.0, 50.0]);
+        let bd = DMatrix::from_row_slice(4, 2, &[0.0, 0.0, 300.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+        let bc = DVector::from_vec(vec![0.0, -9.81, 0.0, -9.81]);
+        let h = 2e-3;
+        let levels = 8;
+        let ladder = discretize_ladder(&a, &b, &bd, &bc, h, levels);
+        assert_eq!(ladder.len(), levels as usize + 1);
+        for (d, got) in (0..=levels).zip(&ladder) {
+            let len = h / (1u64 << d) as f64;
+            let want = discretize(&a, &b, &bd, &bc, len);
+            let close = |x: &DMatrix<f64>, y: &DMatrix<f64>, what: &str| {
+                let scale = y.amax();
+                let err = (x - y).amax();
+                assert!(err <= 2e-12 * scale, "h/2^{d} {what}: {err:e} of {scale:e}");
+            };
+            close(&got.phi, &want.phi, "phi");
+            close(&got.g, &want.g, "g");
+            let (gc, wc) = (
+                DMatrix::from_column_slice(4, 1, got.gc.as_slice()),
+                DMatrix::from_column_slice(4, 1, want.gc.as_slice()),
+            );
+            close(&gc, &wc, "gc");
+        }
+        // Not all the same matrix: each level is its own length.
+        assert!((&ladder[0].phi - &ladder[1].phi).amax() > 1e-3);
     }
 }

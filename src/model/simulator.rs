@@ -560,11 +560,18 @@ mod tests {
         let h = sim.params().step;
         sim.now.n = (2e5 / h) as u64; // 200,000 s: ulp 2.9e-11 s
         let start = sim.time();
+        let mut held_after_warm_up = 0;
         for k in 0..2000 {
             let t = start + k as f64 * 1e-3;
             sim.advance(t + 1e-3 - sim.time()).unwrap();
             assert!((sim.time() - (t + 1e-3)).abs() < 1e-10, "step {k}");
+            if k == 10 {
+                held_after_warm_up = sim.cache.len();
+            }
         }
-        assert!(sim.cache.len() <= 2, "{} matrices", sim.cache.len());
+        // The internal step and its halvings (one ladder), nothing else, and no more later.
+        let ladder = crate::kernel::step_matrices::PARTS.trailing_zeros() as usize + 1;
+        assert_eq!(sim.cache.len(), held_after_warm_up);
+        assert!(sim.cache.len() <= ladder, "{} matrices", sim.cache.len());
     }
 }
