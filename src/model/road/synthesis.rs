@@ -96,36 +96,44 @@ fn short_significand(x: f64) -> bool {
     (x.to_bits() & ((1u64 << 52) - 1)).trailing_zeros() >= 32
 }
 
-/// Interpolation errors of `e^{i*theta*t}` on the unit cell at `t`: `|p(t) - e^{i theta t}|` and
-/// `|p'(t) - i*theta*e^{i theta t}|`, `p` the quintic Hermite interpolant computed exactly as
-/// [`Table::eval`] does. `(cos, sin)` of `theta` are passed in.
-fn unit_errors(theta: f64, cos_theta: f64, sin_theta: f64, t: f64) -> (f64, f64) {
+/// Squared interpolation errors of `e^{i*theta*t}` on the unit cell at the estimate's points
+/// `t_k = k/(2*ESTIMATE_POINTS)`, `k = 1..=ESTIMATE_POINTS`: `|p(t) - e^{i theta t}|^2` and
+/// `|p'(t) - i*theta*e^{i theta t}|^2`, `p` the quintic Hermite interpolant computed exactly as
+/// [`Table::eval`] does. `e^{i theta t_k}` by rotation from `t_1`: 16 rotations round by
+/// about 1e-15, far below the errors that decide a grid size (~1e-7 of the highest
+/// harmonics' amplitude), and a tenth of the cost of 16 `sin_cos` (this runs per harmonic).
+fn unit_errors(theta: f64) -> [(f64, f64); ESTIMATE_POINTS] {
     let theta2 = theta * theta;
+    let (sin_theta, cos_theta) = theta.sin_cos();
     // Real part of the data (1, i theta, -theta^2) at 0 and e^{i theta} times it at 1, then the
     // imaginary part.
-    let (re, dre) = Cell::new(
+    let re_cell = Cell::new(
         1.0,
         0.0,
         -theta2,
         cos_theta,
         -theta * sin_theta,
         -theta2 * cos_theta,
-    )
-    .eval(t);
-    let (im, dim) = Cell::new(
+    );
+    let im_cell = Cell::new(
         0.0,
         theta,
         0.0,
         sin_theta,
         theta * cos_theta,
         -theta2 * sin_theta,
-    )
-    .eval(t);
-    let (sin_t, cos_t) = (theta * t).sin_cos();
-    (
-        (re - cos_t).hypot(im - sin_t),
-        (dre + theta * sin_t).hypot(dim - theta * cos_t),
-    )
+    );
+    let (sin_1, cos_1) = (theta / (2 * ESTIMATE_POINTS) as f64).sin_cos();
+    let (mut cos_t, mut sin_t) = (cos_1, sin_1);
+    std::array::from_fn(|k| {
+        let t = (k + 1) as f64 / (2 * ESTIMATE_POINTS) as f64;
+        let (re, dre) = re_cell.eval(t);
+        let (im, dim) = im_cell.eval(t);
+        let (e_re, e_im) = (re - cos_t, im - sin_t);
+        let (de_re, de_im) = (dre + theta * sin_t, dim - theta * cos_t);
+        (cos_t, sin_t) = (cos_t * cos_1 - sin_t * sin_1, sin_t * cos_1 + cos_t * sin_1);
+        (e_re * e_re + e_im * e_im, de_re * de_re + de_im * de_im)
+    })
 }
 
 /// Estimated worst interpolation errors of height and of slope, relative to their r.m.s., on
@@ -148,16 +156,12 @@ pub(super) fn error_estimate(harmonics: &[Harmonic], n: usize, length: f64) -> (
         let a = harmonic.amplitude;
         m0 += a * a;
         m2 += (a * harmonic.omega).powi(2);
-        let theta = harmonic.omega * h;
-        let (sin_theta, cos_theta) = theta.sin_cos();
-        for k in 0..ESTIMATE_POINTS {
-            let t = (k + 1) as f64 / (2 * ESTIMATE_POINTS) as f64;
-            let (e, de) = unit_errors(theta, cos_theta, sin_theta, t);
-            let (ez, edz) = (a * e, a * de / h);
-            var[0][k] += ez * ez;
-            var[1][k] += edz * edz;
-            bound[0][k] += ez;
-            bound[1][k] += edz;
+        let (a2, slope2) = (a * a, a * a / (h * h));
+        for (k, (e2, de2)) in unit_errors(harmonic.omega * h).into_iter().enumerate() {
+            var[0][k] += a2 * e2;
+            var[1][k] += slope2 * de2;
+            bound[0][k] += a * e2.sqrt();
+            bound[1][k] += a / h * de2.sqrt();
         }
     }
     let worst = |which: usize, m: f64| {
@@ -407,6 +411,48 @@ mod tests {
                 assert_eq!(fast, exact, "s = {s:e}, length {length}");
             }
             assert!(table.reduce(f64::NAN).is_nan());
+        }
+    }
+
+    /// The rotated `e^{i theta t}` of [`unit_errors`] gives the errors of direct `sin_cos`
+    /// wherever they are above rounding.
+    #[test]
+    fn unit_errors_match_direct_evaluation() {
+        for theta in [0.05, 0.2, 0.5, 0.785, 1.5] {
+            let (sin_theta, cos_theta) = f64::sin_cos(theta);
+            let theta2 = theta * theta;
+            let re = Cell::new(
+                1.0,
+                0.0,
+                -theta2,
+                cos_theta,
+                -theta * sin_theta,
+                -theta2 * cos_theta,
+            );
+            let im = Cell::new(
+                0.0,
+                theta,
+                0.0,
+                sin_theta,
+                theta * cos_theta,
+                -theta2 * sin_theta,
+            );
+            for (k, (e2, de2)) in unit_errors(theta).into_iter().enumerate() {
+                let t = (k + 1) as f64 / (2 * ESTIMATE_POINTS) as f64;
+                let (sin_t, cos_t) = (theta * t).sin_cos();
+                let ((r, dr), (i, di)) = (re.eval(t), im.eval(t));
+                let e = (r - cos_t).hypot(i - sin_t);
+                let de = (dr + theta * sin_t).hypot(di - theta * cos_t);
+                // Leading order theta^6 t^3 (1-t)^3 / 720: resolvable above ~1e-14.
+                assert!(
+                    (e2.sqrt() - e).abs() <= 1e-3 * e + 1e-14,
+                    "theta {theta} t {t}: {e}"
+                );
+                assert!(
+                    (de2.sqrt() - de).abs() <= 1e-3 * de + 1e-14,
+                    "theta {theta} t {t}: {de}"
+                );
+            }
         }
     }
 
