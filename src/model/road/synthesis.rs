@@ -276,17 +276,11 @@ impl Table {
         table[n] = table[0];
         // Derivatives with respect to the position in the cell, t = (s - s_j) / h.
         let (h, h2) = (length / n as f64, (length / n as f64).powi(2));
-        let cells: Arc<[Cell]> = nodes
-            .windows(2)
-            .map(|w| {
-                Cell::new(
-                    w[0].z,
-                    w[0].dz * h,
-                    w[0].d2z * h2,
-                    w[1].z,
-                    w[1].dz * h,
-                    w[1].d2z * h2,
-                )
+        // Collected from a range (an iterator of known length): one allocation, no copy.
+        let cells: Arc<[Cell]> = (0..n)
+            .map(|j| {
+                let (a, b) = (&nodes[j], &nodes[j + 1]);
+                Cell::new(a.z, a.dz * h, a.d2z * h2, b.z, b.dz * h, b.d2z * h2)
             })
             .collect();
         Self {
