@@ -17,7 +17,7 @@ fn main() {
     sim.advance(seconds).unwrap();
     let wall = t.elapsed().as_secs_f64();
     println!(
-        "{seconds} s simulated in {wall:.3} s: {:.0}x real time",
+        "{seconds} s simulated in {wall:.6} s: {:.0}x real time",
         seconds / wall
     );
 }

@@ -86,6 +86,7 @@ pub(super) struct Table {
     length: f64,
     step: f64,
     inv_step: f64,
+    inv_length: f64,
     /// `length` has at most 21 significant bits (1000 has 7), so `q * length` is exact for
     /// `|q| < 2^32` and the reduction needs no fused multiply-add.
     short_length: bool,
@@ -288,6 +289,7 @@ impl Table {
             length,
             step: length / n as f64,
             inv_step: n as f64 / length,
+            inv_length: 1.0 / length,
             short_length: short_significand(length),
         }
     }
@@ -308,8 +310,10 @@ impl Table {
             return s;
         }
         // Truncation rather than floor (a library call on baseline x86-64): off by one for
-        // negative s at most, which the correction below handles as any other rounding.
-        let q = (s / self.length) as i64 as f64;
+        // negative s, which the correction below handles as any other rounding.
+        // A multiplication by the rounded reciprocal is off by at most one too (|s| < 1e15
+        // periods), and cheaper than a division.
+        let q = (s * self.inv_length) as i64 as f64;
         // A fused multiply-add is a library call on baseline x86-64: avoided where the product
         // is exact anyway.
         let exact_product = self.short_length && s.abs() < 4e9 * self.length;
@@ -390,6 +394,7 @@ mod tests {
                 length,
                 step: length / 64.0,
                 inv_step: 64.0 / length,
+                inv_length: 1.0 / length,
                 short_length: short_significand(length),
             };
             let mut values = vec![-1e-300, -0.0, -length, -1.083, 5.0e7, -3.3e9, 1e13];
