@@ -14,8 +14,9 @@ use crate::model::snapshot::{Decoder, Encoder};
 use crate::model::{Params, Simulator};
 
 const MAGIC: &[u8; 8] = b"ESCOOTER";
-/// Format version; states of other versions are refused.
-pub const VERSION: u32 = 2;
+/// Format version; states of other versions are refused. 3: weighting filter states in
+/// parallel (block-diagonal) form.
+pub const VERSION: u32 = 3;
 const HEADER: usize = 8 + 4 + 8;
 const CHECKSUM: usize = 8;
 

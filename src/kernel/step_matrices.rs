@@ -56,13 +56,24 @@ pub fn unpad(plant: &Plant, p: &Padded) -> Vec<f64> {
 
 /// One block's rows of the transition: from the mechanics, from the road, from itself (zero
 /// for the mechanics, which `from_mech` covers), and the constant.
+///
+/// A weighting filter is realised in parallel form (2-state sections, see
+/// [`crate::model::weighting::state_space`]), so its own part of the transition is block
+/// diagonal with 2x2 blocks: lane `i` sees itself (`self_diag`) and its section partner
+/// `i ^ 1` (`self_pair`) only.
 #[derive(Clone, Debug)]
 struct BlockStep {
     from_mech: [Column; MECH],
     from_road: [Column; HERMITE],
-    from_self: [Column; LANES],
+    self_diag: Column,
+    self_pair: Column,
     constant: Column,
 }
+
+/// Largest entry of a filter's own transition outside its 2x2 sections, relative to the
+/// largest inside, that is taken as the rounding of a zero: the matrix exponential of the whole
+/// coupled system leaves up to 2e-11 there (measured over a ride), which the kernel drops.
+const OFF_SECTION_TOLERANCE: f64 = 1e-9;
 
 /// `x(h) = phi x(0) + g hermite + gc` for the coupled state.
 #[derive(Clone, Debug)]
@@ -95,12 +106,15 @@ impl StepMatrices {
         // which is the order of the Hermite vector.
         let block = |start: usize, len: usize, own: bool| {
             assert!(len <= LANES, "blocks fit the padded layout");
+            assert!(!own || len % 2 == 0, "filters are made of 2-state sections");
             let mut f = BlockStep {
                 from_mech: [[0.0; LANES]; MECH],
                 from_road: [[0.0; LANES]; HERMITE],
-                from_self: [[0.0; LANES]; LANES],
+                self_diag: [0.0; LANES],
+                self_pair: [0.0; LANES],
                 constant: [0.0; LANES],
             };
+            let (mut inside, mut outside) = (0.0_f64, 0.0_f64);
             for i in 0..len {
                 let r = start + i;
                 for c in 0..MECH {
@@ -108,14 +122,25 @@ impl StepMatrices {
                 }
                 if own {
                     for c in 0..len {
-                        f.from_self[c][i] = d.phi[(r, start + c)];
+                        let v = d.phi[(r, start + c)].abs();
+                        if c / 2 == i / 2 {
+                            inside = inside.max(v);
+                        } else {
+                            outside = outside.max(v);
+                        }
                     }
+                    f.self_diag[i] = d.phi[(r, r)];
+                    f.self_pair[i] = d.phi[(r, start + (i ^ 1))];
                 }
                 for j in 0..HERMITE {
                     f.from_road[j][i] = d.g[(r, j)];
                 }
                 f.constant[i] = d.gc[r];
             }
+            assert!(
+                outside <= OFF_SECTION_TOLERANCE * inside,
+                "a weighting filter's transition is block diagonal ({outside:e} of {inside:e})"
+            );
             f
         };
         let filters = std::array::from_fn(|b| {
@@ -222,12 +247,10 @@ fn block_rows(
     }
     let mut sum = [0.0; LANES];
     if let Some(own) = own {
-        let mut from_self = [0.0; LANES];
-        for (col, &xc) in f.from_self.iter().zip(own) {
-            axpy(&mut from_self, col, xc);
-        }
-        for (s, o) in sum.iter_mut().zip(&from_self) {
-            *s = *o;
+        // Each 2-state section: itself and its partner lane.
+        let partner: Column = std::array::from_fn(|i| own[i ^ 1]);
+        for (i, s) in sum.iter_mut().enumerate() {
+            *s = f.self_diag[i].mul_add(own[i], f.self_pair[i] * partner[i]);
         }
     }
     for ((s, a), b) in sum.iter_mut().zip(&from_mech).zip(&from_road) {

@@ -1,5 +1,6 @@
 //! ISO 2631-1:1997 Annex A frequency weightings (SPEC §3): the analytic complex response
-//! `H = H_h * H_l * H_t * H_s` and a well-scaled continuous-time state-space realisation of it.
+//! `H = H_h * H_l * H_t * H_s` and a well-scaled continuous-time state-space realisation of it
+//! in parallel (block-diagonal) form.
 //!
 //! `Wk` (vertical, z) and `Wd` (horizontal, x). The formulas are exactly those of SPEC §3; in
 //! particular the upward step `H_s` carries no extra gain factor, so its DC gain is
@@ -151,81 +152,90 @@ impl StateSpace {
     }
 }
 
-/// One second-order section `(b2 s^2 + b1 s + b0)/(s^2 + (wn/q) s + wn^2)` with its own
-/// feed-through, realised as 2 states.
-struct Section {
-    a: [[f64; 2]; 2],
-    b: [f64; 2],
-    c: [f64; 2],
-    d: f64,
+/// One second-order factor `(b2 s^2 + b1 s + b0)/(s^2 + (wn/q) s + wn^2)` of the weighting,
+/// with complex poles (`q > 1/2`).
+#[derive(Clone, Copy, Debug)]
+struct Factor {
+    wn: f64,
+    q: f64,
+    b2: f64,
+    b1: f64,
+    b0: f64,
 }
 
-impl Section {
-    /// Scaled form: `x1' = wn x2`, `x2' = -wn x1 - (wn/q) x2 + wn u`, so that every entry of A
-    /// and B is O(wn) and C, D are O(1) (x1 = wn^2 u/den, x2 = wn s u/den).
-    fn new(wn: f64, q: f64, b2: f64, b1: f64, b0: f64) -> Self {
-        // Split off the feed-through, leaving a strictly proper remainder r1 s + r0.
-        let r1 = b1 - b2 * wn / q;
-        let r0 = b0 - b2 * wn * wn;
-        Section {
-            a: [[0.0, wn], [-wn, -wn / q]],
-            b: [0.0, wn],
-            c: [r0 / (wn * wn), r1 / wn],
-            d: b2,
-        }
+impl Factor {
+    fn numerator(&self, s: Complex<f64>) -> Complex<f64> {
+        s * s * self.b2 + s * self.b1 + self.b0
+    }
+
+    fn denominator(&self, s: Complex<f64>) -> Complex<f64> {
+        s * s + s * (self.wn / self.q) + self.wn * self.wn
+    }
+
+    /// The pole in the upper half plane.
+    fn pole(&self) -> Complex<f64> {
+        let (re, im2) = (-self.wn / (2.0 * self.q), 1.0 - 0.25 / (self.q * self.q));
+        assert!(im2 > 0.0, "weighting factors have complex poles (Q > 1/2)");
+        Complex::new(re, self.wn * im2.sqrt())
     }
 }
 
-/// Series connection of second-order sections, first section driven by u.
-/// `A = [[A1, 0], [B2 C1, A2]]`, `B = [B1; B2 D1]`, `C = [D2 C1, C2]`, `D = D2 D1`, applied
-/// repeatedly.
-fn cascade(sections: &[Section]) -> (StateSpace, f64) {
-    let n = 2 * sections.len();
-    let mut a = DMatrix::zeros(n, n);
-    let mut b = DVector::zeros(n);
-    let mut c = RowDVector::zeros(n);
-    let mut d = 1.0;
-    for (k, sec) in sections.iter().enumerate() {
-        let o = 2 * k;
-        // The new section's input is the previous output y = C x + D u.
-        for i in 0..2 {
-            for j in 0..o {
-                a[(o + i, j)] = sec.b[i] * c[j];
-            }
-            for j in 0..2 {
-                a[(o + i, o + j)] = sec.a[i][j];
-            }
-            b[o + i] = sec.b[i] * d;
-        }
-        for j in 0..o {
-            c[j] *= sec.d;
-        }
-        c[o] = sec.c[0];
-        c[o + 1] = sec.c[1];
-        d *= sec.d;
-    }
-    (StateSpace { a, b, c }, d)
-}
-
-/// Continuous-time state-space realisation of [`response`] as a cascade of second-order
-/// sections (high-pass, low-pass, transition, upward step): `Wk` order 8, `Wd` order 6.
-/// D = 0 because the low-pass section is strictly proper.
-pub fn state_space(w: Weighting) -> StateSpace {
+/// The second-order factors of [`response`] (high-pass, low-pass, transition, upward step).
+fn factors(w: Weighting) -> Vec<Factor> {
     let p = w.params();
     let (w1, w2, w3, w4) = (omega(p.f1), omega(p.f2), omega(p.f3), omega(p.f4));
-    let mut sections = vec![
-        Section::new(w1, p.q1, 1.0, 0.0, 0.0),
-        Section::new(w2, p.q2, 0.0, 0.0, w2 * w2),
+    let factor = |wn, q, b2, b1, b0| Factor { wn, q, b2, b1, b0 };
+    let mut factors = vec![
+        factor(w1, p.q1, 1.0, 0.0, 0.0),
+        factor(w2, p.q2, 0.0, 0.0, w2 * w2),
         // K (1 + s/w3)/(1 + s/(Q4 w4) + s^2/w4^2) = K w4^2 (s/w3 + 1)/(s^2 + w4 s/Q4 + w4^2)
-        Section::new(w4, p.q4, 0.0, p.k * w4 * w4 / w3, p.k * w4 * w4),
+        factor(w4, p.q4, 0.0, p.k * w4 * w4 / w3, p.k * w4 * w4),
     ];
     if let Some(st) = p.step {
         let (w5, w6) = (omega(st.f5), omega(st.f6));
-        sections.push(Section::new(w6, st.q6, 1.0, w5 / st.q5, w5 * w5));
+        factors.push(factor(w6, st.q6, 1.0, w5 / st.q5, w5 * w5));
     }
-    let (ss, d) = cascade(&sections);
-    debug_assert_eq!(d, 0.0);
-    ss
+    factors
+}
+
+/// Continuous-time state-space realisation of [`response`] in parallel (modal) form: the
+/// partial fractions of the product of the second-order factors, one 2-state section per pole
+/// pair, so `A` is block diagonal with 2x2 blocks (`Wk` order 8, `Wd` order 6). Each weighting
+/// filter's own part of a step's transition is then block diagonal too, which the step kernel
+/// uses (a quarter of the work of a dense block). D = 0: the product is strictly proper (the
+/// low-pass factor).
+///
+/// Section `k` is `(beta1 s + beta0)/(s^2 + (wn/q) s + wn^2)`, from the residue `r` of `H` at
+/// the pole `p` (`r/(s-p) + conj(r)/(s-conj(p))`: `beta1 = 2 Re r`, `beta0 = -2 Re(r conj(p))`),
+/// realised scaled as `x1' = wn x2`, `x2' = -wn x1 - (wn/q) x2 + wn u`, `y = beta0/wn^2 x1 +
+/// beta1/wn x2`, so every entry of A and B is O(wn). The poles are distinct (0.4, 2.0 or 3.35,
+/// 12.5 and 100 Hz), so the partial fractions are well conditioned.
+pub fn state_space(w: Weighting) -> StateSpace {
+    let factors = factors(w);
+    let n = 2 * factors.len();
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DVector::zeros(n);
+    let mut c = RowDVector::zeros(n);
+    for (k, f) in factors.iter().enumerate() {
+        let p = f.pole();
+        let others: Complex<f64> = factors
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != k)
+            .map(|(_, g)| g.denominator(p))
+            .product();
+        let numerator: Complex<f64> = factors.iter().map(|g| g.numerator(p)).product();
+        let r = numerator / (others * (p - p.conj()));
+        let (beta1, beta0) = (2.0 * r.re, -2.0 * (r * p.conj()).re);
+        let o = 2 * k;
+        a[(o, o + 1)] = f.wn;
+        a[(o + 1, o)] = -f.wn;
+        a[(o + 1, o + 1)] = -f.wn / f.q;
+        b[o + 1] = f.wn;
+        c[o] = beta0 / (f.wn * f.wn);
+        c[o + 1] = beta1 / f.wn;
+    }
+    StateSpace { a, b, c }
 }
 
 #[cfg(test)]
