@@ -106,7 +106,10 @@ impl StepMatrices {
         // which is the order of the Hermite vector.
         let block = |start: usize, len: usize, own: bool| {
             assert!(len <= LANES, "blocks fit the padded layout");
-            assert!(!own || len.is_multiple_of(2), "filters are made of 2-state sections");
+            assert!(
+                !own || len.is_multiple_of(2),
+                "filters are made of 2-state sections"
+            );
             let mut f = BlockStep {
                 from_mech: [[0.0; LANES]; MECH],
                 from_road: [[0.0; LANES]; HERMITE],

@@ -9,7 +9,7 @@ use rustfft::FftPlanner;
 
 use super::Harmonic;
 
-/// Upper bound on the grid size: 2^22 cells of 48 bytes, 192 MiB (reached only for
+/// Upper bound on the grid size: 2^22 cells of 48 bytes, 192 MiB, and 128 MiB of transforms while building (reached only for
 /// `road.length*road.omega_max/(2*pi)` near `harmonics::MAX_HARMONIC_INDEX`).
 const MAX_NODES: usize = 1 << 22;
 
@@ -35,14 +35,6 @@ const PEAK_FACTOR: f64 = 6.0;
 /// Positions `t = k/(2*ESTIMATE_POINTS)`, `k = 1..=ESTIMATE_POINTS`, sampled by the error
 /// estimate; the error magnitudes are symmetric about `t = 1/2`.
 const ESTIMATE_POINTS: usize = 16;
-
-/// Exact height, slope and curvature at one grid node.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Node {
-    z: f64,
-    dz: f64,
-    d2z: f64,
-}
 
 /// The quintic Hermite interpolant of one cell between two nodes, as the coefficients of the
 /// powers `t^0..t^5` of the position `t` in [0, 1] within the cell. Stored rather than the node
@@ -214,8 +206,6 @@ impl Table {
         let i_max = i_min + harmonics.len().saturating_sub(1);
         let n0 = (4 * i_max).next_power_of_two().max(MIN_NODES).min(n);
         let k = n / n0;
-        // Transforms per batch: consecutive nodes share cache lines of the table.
-        let batch = k.min(4);
 
         // Per harmonic: the running bin factor A/2*e^{ip}*w^r, the rotation w and omega.
         let j = Complex::new(0.0, 1.0);
@@ -237,51 +227,37 @@ impl Table {
         let fft = FftPlanner::new().plan_fft_inverse(n0);
         let zero = Complex::new(0.0, 0.0);
         let mut scratch = vec![zero; fft.get_inplace_scratch_len()];
-        // Per transform r of the batch: z + i*z' and z''.
-        let mut bufs = vec![(vec![zero; n0], vec![zero; n0]); batch];
-        // The nodes, only until the cells are made from them.
-        let blank = Node {
-            z: 0.0,
-            dz: 0.0,
-            d2z: 0.0,
-        };
-        let mut nodes = vec![blank; n + 1];
-        let table = &mut nodes[..];
-        for r0 in (0..k).step_by(batch) {
-            for (first, second) in bufs.iter_mut() {
-                first.fill(zero);
-                second.fill(zero);
-                for (idx, (e, w, omega)) in state.iter_mut().enumerate() {
-                    let i = i_min + idx;
-                    let (pos, neg) = (*e, e.conj());
-                    // Z = -i*e at +i, i*e* at -i; Z' = w*e, w*e*; Z'' = i*w^2*e, -i*w^2*e*.
-                    first[i] = j * (*omega - 1.0) * pos;
-                    first[n0 - i] = j * (*omega + 1.0) * neg;
-                    second[i] = j * (*omega * *omega) * pos;
-                    second[n0 - i] = -j * (*omega * *omega) * neg;
-                    *e *= *w;
-                }
-                fft.process_with_scratch(first, &mut scratch);
-                fft.process_with_scratch(second, &mut scratch);
+        // Every transform r (z + i*z', and z''), held until the cells are made from them:
+        // node m*k + r is entry m of transform r (32 bytes per node, no separate node table).
+        let mut transforms = vec![(vec![zero; n0], vec![zero; n0]); k];
+        for (first, second) in transforms.iter_mut() {
+            for (idx, (e, w, omega)) in state.iter_mut().enumerate() {
+                let i = i_min + idx;
+                let (pos, neg) = (*e, e.conj());
+                // Z = -i*e at +i, i*e* at -i; Z' = w*e, w*e*; Z'' = i*w^2*e, -i*w^2*e*.
+                first[i] = j * (*omega - 1.0) * pos;
+                first[n0 - i] = j * (*omega + 1.0) * neg;
+                second[i] = j * (*omega * *omega) * pos;
+                second[n0 - i] = -j * (*omega * *omega) * neg;
+                *e *= *w;
             }
-            for (m, row) in table[..n].chunks_exact_mut(k).enumerate() {
-                for (node, (first, second)) in row[r0..r0 + batch].iter_mut().zip(&bufs) {
-                    *node = Node {
-                        z: first[m].re,
-                        dz: first[m].im,
-                        d2z: second[m].re,
-                    };
-                }
-            }
+            fft.process_with_scratch(first, &mut scratch);
+            fft.process_with_scratch(second, &mut scratch);
         }
-        table[n] = table[0];
+        // k and n are powers of two: node j is entry j >> shift of transform j & (k - 1).
+        let shift = k.trailing_zeros();
+        let node = |j: usize| {
+            let (first, second) = &transforms[j & (k - 1)];
+            let v = first[j >> shift];
+            (v.re, v.im, second[j >> shift].re)
+        };
         // Derivatives with respect to the position in the cell, t = (s - s_j) / h.
         let (h, h2) = (length / n as f64, (length / n as f64).powi(2));
         // Collected from a range (an iterator of known length): one allocation, no copy.
         let cells: Arc<[Cell]> = (0..n)
             .map(|j| {
-                let (a, b) = (&nodes[j], &nodes[j + 1]);
-                Cell::new(a.z, a.dz * h, a.d2z * h2, b.z, b.dz * h, b.d2z * h2)
+                let ((z0, d0, c0), (z1, d1, c1)) = (node(j), node((j + 1) & (n - 1)));
+                Cell::new(z0, d0 * h, c0 * h2, z1, d1 * h, c1 * h2)
             })
             .collect();
         Self {
