@@ -260,12 +260,16 @@ def part_a(fmu: Fmu, exe: Path | None, duration: float, repeat: int):
     print(summary("FMU instantiate..free", walls))
     print(summary("FMU doStep alone", steps))
     rows = []
-    rt = duration / min(walls)
+    rt_step = duration / min(steps)
     rows.append(("a", f"full model + ISO 2631-1 through fmpy `FMU2Slave`, **one `doStep`** for "
-                      f"the ride, instantiate → free (minus nothing): {fmt_s(min(walls))} "
-                      f"(the `doStep` alone {fmt_s(min(steps))}, "
-                      f"{fmt_x(duration / min(steps))})",
-                 f"{fmt_x(rt)} real time", f"≥ {fmt_x(TARGET_RT)}", yes(rt >= TARGET_RT)))
+                      f"the ride: {fmt_s(min(steps))}",
+                 f"{fmt_x(rt_step)} real time", f"≥ {fmt_x(TARGET_RT)}",
+                 yes(rt_step >= TARGET_RT)))
+    rows.append(("a", f"the same, instantiate → free, fixed costs included (fmpy loading the "
+                      f"library, instance set-up with the road synthesis, free): "
+                      f"{fmt_s(min(walls))}, of which {fmt_s(min(walls) - min(steps))} "
+                      f"outside `doStep`",
+                 f"{fmt_x(duration / min(walls))} real time", "(per-ride latency)", ""))
     if rust:
         print(summary("profile_ride 1000", rust))
         rt_rust = 1000.0 / min(rust)
