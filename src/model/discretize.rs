@@ -41,16 +41,21 @@ pub fn discretize(
     h: f64,
 ) -> Discrete {
     assert!(h > 0.0);
-    let aug = Augmented::new(a, b, bd, bc);
-    aug.discrete(&(&aug.matrix * h).exp(), h)
+    discretize_ladder(a, b, bd, bc, h, 0).remove(0)
 }
 
 /// The discretisations over `h, h/2, ..., h/2^levels` (in that order), from one matrix
 /// exponential at the shortest length squared up: `exp(M 2t) = exp(M t)^2` holds for the
 /// augmented matrix `M`, inputs included, so each is the exact discretisation of its own
-/// length, with the rounding of an exponential that squares up internally the same way
-/// (within 1e-12 of the largest entry of a direct one, tested). A step bisected to locate a
-/// contact change needs several of these: all of them cost about as much as one exponential.
+/// length. A step bisected to locate a contact change needs several of these: all of them
+/// cost about as much as one exponential.
+///
+/// `M` is balanced first (a diagonal similarity by powers of two, exact both ways): unbalanced,
+/// the tyre stiffness next to the integrator chain's ones made each squaring amplify rounding
+/// about fourfold (1e-10 of the largest entry after eight, and nonzeros where the filters'
+/// own transitions are exactly block diagonal). Balanced, every level agrees with a direct
+/// exponential to 1e-13 of its largest entry, as closely as two direct methods agree with each
+/// other, and zeros stay zeros (tests below and in `kernel::step_matrices`).
 pub fn discretize_ladder(
     a: &DMatrix<f64>,
     b: &DMatrix<f64>,
@@ -61,16 +66,62 @@ pub fn discretize_ladder(
 ) -> Vec<Discrete> {
     assert!(h > 0.0 && levels <= 30);
     let aug = Augmented::new(a, b, bd, bc);
+    let d = balance(&aug.matrix);
+    let size = aug.matrix.nrows();
+    // M' = D^-1 M D, exp(M' t) = D^-1 exp(M t) D: powers of two, so exact both ways.
+    let scaled = DMatrix::from_fn(size, size, |i, j| aug.matrix[(i, j)] * d[j] / d[i]);
+    let unscale = |e: &DMatrix<f64>| DMatrix::from_fn(size, size, |i, j| e[(i, j)] * d[i] / d[j]);
     let mut len = h / (1u64 << levels) as f64;
-    let mut e = (&aug.matrix * len).exp();
-    let mut out = vec![aug.discrete(&e, len)];
+    let mut e = (&scaled * len).exp();
+    let mut out = vec![aug.discrete(&unscale(&e), len)];
     for _ in 0..levels {
         e = &e * &e;
         len *= 2.0;
-        out.push(aug.discrete(&e, len));
+        out.push(aug.discrete(&unscale(&e), len));
     }
     out.reverse();
     out
+}
+
+/// Diagonal scaling by powers of two that makes row and column norms of `m` comparable
+/// (Parlett and Reinsch), as `d` with `D = diag(d)`.
+fn balance(m: &DMatrix<f64>) -> Vec<f64> {
+    let n = m.nrows();
+    let mut d = vec![1.0_f64; n];
+    loop {
+        let mut done = true;
+        for i in 0..n {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in 0..n {
+                if j != i {
+                    c += (m[(j, i)] * d[i] / d[j]).abs();
+                    r += (m[(i, j)] * d[j] / d[i]).abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let (mut f, s) = (1.0, c + r);
+            let (mut c2, mut r2) = (c, r);
+            while c2 < r2 / 2.0 {
+                c2 *= 2.0;
+                r2 /= 2.0;
+                f *= 2.0;
+            }
+            while c2 >= r2 * 2.0 {
+                c2 /= 2.0;
+                r2 *= 2.0;
+                f /= 2.0;
+            }
+            if c2 + r2 < 0.95 * s {
+                done = false;
+                d[i] *= f;
+            }
+        }
+        if done {
+            return d;
+        }
+    }
 }
 
 /// `x' = A x + B u + Bd u' + bc` with polynomial inputs as one autonomous system.
@@ -226,7 +277,7 @@ mod tests {
         assert!((x[0] - y[0]).abs() < 1e-10 && (x[1] - y[1]).abs() < 1e-8);
     }
 
-    /// A squared-up ladder holds the discretisations of their own lengths: two oscillators
+    /// A balanced, squared-up ladder holds the discretisations of their own lengths: two oscillators
     /// (one stiff, one soft), two inputs, a constant forcing.
     #[test]
     fn ladder_matches_direct_discretisations() {
@@ -249,11 +300,13 @@ mod tests {
         assert_eq!(ladder.len(), levels as usize + 1);
         for (d, got) in (0..=levels).zip(&ladder) {
             let len = h / (1u64 << d) as f64;
-            let want = discretize(&a, &b, &bd, &bc, len);
+            // Independent reference: the exponential of the unbalanced augmented matrix.
+            let aug = Augmented::new(&a, &b, &bd, &bc);
+            let want = aug.discrete(&(&aug.matrix * len).exp(), len);
             let close = |x: &DMatrix<f64>, y: &DMatrix<f64>, what: &str| {
                 let scale = y.amax();
                 let err = (x - y).amax();
-                assert!(err <= 2e-12 * scale, "h/2^{d} {what}: {err:e} of {scale:e}");
+                assert!(err <= 1e-12 * scale, "h/2^{d} {what}: {err:e} of {scale:e}");
             };
             close(&got.phi, &want.phi, "phi");
             close(&got.g, &want.g, "g");

@@ -269,11 +269,19 @@ mod tests {
     }
 
     #[test]
-    fn state_space_is_stable_and_well_scaled() {
+    fn state_space_is_block_diagonal_stable_and_well_scaled() {
         for w in [Weighting::Wk, Weighting::Wd] {
             let ss = state_space(w);
             let eig = ss.a.complex_eigenvalues();
             assert!(eig.iter().all(|l| l.re < 0.0), "{w:?} unstable: {eig}");
+            // Parallel form: nothing couples one 2-state section to another.
+            for i in 0..ss.order() {
+                for j in 0..ss.order() {
+                    if i / 2 != j / 2 {
+                        assert_eq!(ss.a[(i, j)], 0.0, "{w:?} A[{i}][{j}]");
+                    }
+                }
+            }
             // Largest entries are O(w2) = 2 pi 100; C, B carry no huge gains.
             assert!(ss.a.amax() <= 2.0 * PI * 100.0 * 1.5);
             assert!(ss.b.amax() <= 2.0 * PI * 100.0 * 1.0001);
