@@ -209,6 +209,40 @@ fn variable_step_sizes_and_status_queries() {
     assert!((f.real("distance") - (t - 1.0) * 20.0 / 3.6).abs() < 1e-9);
 }
 
+/// Outputs are computed in parts on first read after each step (motion, ISO): reading some,
+/// all or none of them at a point never changes what is read later, and nothing is stale.
+#[test]
+fn outputs_read_in_any_order_are_current() {
+    let (sparse, full) = (Fmu::new("sparse"), Fmu::new("full"));
+    for f in [&sparse, &full] {
+        assert_eq!(f.set_real("road.phi0", 8e-6), fmi2OK);
+        f.init(0.0, None);
+    }
+    let iso = [
+        "comfort.index",
+        "feet.awz_rms",
+        "seat.vdv_z",
+        "health.upper",
+    ];
+    for k in 0..60 {
+        let t = k as f64 * 0.005;
+        for f in [&sparse, &full] {
+            assert_eq!(f.step(t, 0.005), fmi2OK);
+        }
+        let full_values: Vec<u64> = iso.iter().map(|n| full.real(n).to_bits()).collect();
+        assert_eq!(
+            sparse.real("feet.a_z").to_bits(),
+            full.real("feet.a_z").to_bits()
+        );
+        if k == 10 || k == 59 {
+            // The ISO part read only now and then, after motion-only reads: up to date.
+            let sparse_values: Vec<u64> = iso.iter().map(|n| sparse.real(n).to_bits()).collect();
+            assert_eq!(sparse_values, full_values, "step {k}");
+        }
+    }
+    assert_eq!(sparse.real("distance"), full.real("distance"));
+}
+
 #[test]
 fn reset_runs_again_identically() {
     let f = Fmu::new("reset");

@@ -10,7 +10,7 @@ use escooter::fmi2::variables::{direct_dependencies, Access, Kind, VARIABLES};
 fn outputs(f: &Fmu) -> Vec<f64> {
     VARIABLES
         .iter()
-        .filter(|v| matches!(v.access, Access::Output(_)))
+        .filter(|v| matches!(v.access, Access::Output(..)))
         .map(|v| match v.kind {
             Kind::Real => f.real(v.name),
             Kind::Integer => f.integer(v.name) as f64,
@@ -23,7 +23,7 @@ fn outputs(f: &Fmu) -> Vec<f64> {
 fn declared_dependencies_are_the_observed_ones() {
     let outs: Vec<_> = VARIABLES
         .iter()
-        .filter(|v| matches!(v.access, Access::Output(_)))
+        .filter(|v| matches!(v.access, Access::Output(..)))
         .collect();
     for input in ["road_height", "speed"] {
         let f = Fmu::new("deps");

@@ -4,6 +4,7 @@ use super::ffi::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status};
 use super::logging::Logger;
 use super::state_machine::State;
 use super::variables::{default_inputs, find, Access, Kind, Value};
+use crate::model::outputs::Part;
 use crate::model::{Inputs, Outputs, Params, Simulator};
 
 /// A refused or failed call: the status to return and why.
@@ -66,7 +67,9 @@ pub struct Instance {
     pub logger: Logger,
     /// All simulation data.
     pub data: Snapshot,
-    outputs: Option<Outputs>,
+    /// Outputs at the current time, each [`Part`] valid where `fresh` says so.
+    outputs: Outputs,
+    fresh: [bool; 2],
 }
 
 impl Snapshot {
@@ -95,7 +98,8 @@ impl Instance {
             magic: INSTANCE_MAGIC,
             logger,
             data: Snapshot::fresh(),
-            outputs: None,
+            outputs: Outputs::default(),
+            fresh: [false; 2],
         }
     }
 
@@ -143,14 +147,14 @@ impl Instance {
     /// fmi2Reset: as if just instantiated (the logger and its switches are kept).
     pub fn reset(&mut self) -> CallResult {
         self.data = Snapshot::fresh();
-        self.outputs = None;
+        self.fresh = [false; 2];
         Ok(fmi2OK)
     }
 
     /// Marks the instance unusable after an internal fault.
     pub fn poison(&mut self) {
         self.data.state = State::Error;
-        self.outputs = None;
+        self.fresh = [false; 2];
     }
 
     /// The ride, built from the current parameters and inputs if needed.
@@ -164,11 +168,15 @@ impl Instance {
         Ok(self.data.sim.as_mut().expect("built above"))
     }
 
-    fn outputs(&mut self) -> Result<&Outputs, Failure> {
-        if self.outputs.is_none() {
-            self.outputs = Some(Outputs::of(self.simulator()?));
+    /// The outputs with `part` up to date (computed once per communication point).
+    fn outputs(&mut self, part: Part) -> Result<&Outputs, Failure> {
+        if !self.fresh[part as usize] {
+            self.simulator()?;
+            let sim = self.data.sim.as_ref().expect("built above");
+            self.outputs.update(part, sim);
+            self.fresh[part as usize] = true;
         }
-        Ok(self.outputs.as_ref().expect("computed above"))
+        Ok(&self.outputs)
     }
 
     /// Reads one variable.
@@ -178,7 +186,7 @@ impl Instance {
             Access::Parameter { get, .. } => get(&self.data.params),
             Access::Calculated(get) => get(&self.data.params),
             Access::Input { get, .. } => Value::Real(get(&self.data.inputs)),
-            Access::Output(get) => get(self.outputs()?),
+            Access::Output(part, get) => get(self.outputs(part)?),
         })
     }
 
@@ -213,7 +221,7 @@ impl Instance {
                 }
                 self.apply_inputs(inputs)?;
             }
-            Access::Calculated(_) | Access::Output(_) => {
+            Access::Calculated(_) | Access::Output(..) => {
                 return Err(Failure::error(format!(
                     "{} is a {} and cannot be set",
                     var.name,
@@ -221,7 +229,7 @@ impl Instance {
                 )))
             }
         }
-        self.outputs = None;
+        self.fresh = [false; 2];
         Ok(fmi2OK)
     }
 
@@ -250,7 +258,7 @@ impl Instance {
             inputs.speed_rate = value;
         }
         self.apply_inputs(inputs)?;
-        self.outputs = None;
+        self.fresh = [false; 2];
         Ok(fmi2OK)
     }
 
@@ -302,7 +310,7 @@ impl Instance {
             )));
         }
         sim.advance(step).map_err(Failure::error)?;
-        self.outputs = None;
+        self.fresh = [false; 2];
         Ok(fmi2OK)
     }
 
@@ -322,7 +330,7 @@ impl Instance {
     /// fmi2SetFMUstate.
     pub fn restore(&mut self, s: &Snapshot) {
         self.data = s.clone();
-        self.outputs = None;
+        self.fresh = [false; 2];
     }
 }
 

@@ -165,7 +165,7 @@ fn render(guid: &str) -> String {
             .map(|(i, _)| i + 1)
             .collect()
     };
-    let outputs = index_of(|a| matches!(a, Access::Output(_)));
+    let outputs = index_of(|a| matches!(a, Access::Output(..)));
     write(Event::Start(BytesStart::new("Outputs")));
     for i in &outputs {
         let deps: Vec<String> = direct_dependencies(&VARIABLES[i - 1])
@@ -180,7 +180,7 @@ fn render(guid: &str) -> String {
     write(Event::End(BytesEnd::new("Outputs")));
     // Outputs and calculated parameters are initial unknowns; no `dependencies` attribute means
     // "depends on all knowns", which is always true.
-    let initial = index_of(|a| matches!(a, Access::Output(_) | Access::Calculated(_)));
+    let initial = index_of(|a| matches!(a, Access::Output(..) | Access::Calculated(_)));
     write(Event::Start(BytesStart::new("InitialUnknowns")));
     for i in &initial {
         write(Event::Empty(element(

@@ -2,6 +2,7 @@
 //! reference and the documentation page.
 
 use crate::model::iso2631::HealthEquation;
+use crate::model::outputs::Part;
 use crate::model::road::AmplitudeConvention;
 use crate::model::{Inputs, Outputs, Params};
 
@@ -46,8 +47,8 @@ pub enum Access {
         /// Writes the value.
         set: fn(&mut Inputs, f64),
     },
-    /// An output.
-    Output(fn(&Outputs) -> Value),
+    /// An output, in the part of [`Outputs`] that computes it.
+    Output(Part, fn(&Outputs) -> Value),
 }
 
 /// Allowed values of a variable, checked on every set.
@@ -91,7 +92,7 @@ impl Variable {
             Access::Parameter { .. } => "parameter",
             Access::Calculated(_) => "calculatedParameter",
             Access::Input { .. } => "input",
-            Access::Output(_) => "output",
+            Access::Output(..) => "output",
         }
     }
     /// FMI variability attribute.
@@ -106,7 +107,7 @@ impl Variable {
     pub fn initial(&self) -> Option<&'static str> {
         match self.access {
             Access::Parameter { .. } => Some("exact"),
-            Access::Calculated(_) | Access::Output(_) => Some("calculated"),
+            Access::Calculated(_) | Access::Output(..) => Some("calculated"),
             Access::Input { .. } => None,
         }
     }
@@ -191,12 +192,12 @@ macro_rules! param_real {
 }
 
 macro_rules! output {
-    ($name:literal, $vr:literal, $kind:ident, $unit:expr, |$o:ident| $get:expr, $desc:literal) => {
+    ($part:ident, $name:literal, $vr:literal, $kind:ident, $unit:expr, |$o:ident| $get:expr, $desc:literal) => {
         Variable {
             name: $name,
             vr: $vr,
             kind: Kind::$kind,
-            access: Access::Output(|$o| Value::$kind($get)),
+            access: Access::Output(Part::$part, |$o| Value::$kind($get)),
             unit: $unit,
             display_unit: None,
             range: Range::Any,
@@ -341,55 +342,55 @@ pub static VARIABLES: &[Variable] = &[
         range: Range::Any,
         description: "Main body mass, frame + rider",
     },
-    output!("feet.a_z", 500, Real, MS2, |o| o.feet_a_z, "Vertical acceleration at the feet (unweighted)"),
-    output!("feet.a_x", 501, Real, MS2, |o| o.feet_a_x, "Longitudinal acceleration at the feet (unweighted)"),
-    output!("seat.a_z", 502, Real, MS2, |o| o.seat_a_z, "Vertical acceleration at the seat (unweighted)"),
-    output!("seat.a_x", 503, Real, MS2, |o| o.seat_a_x, "Longitudinal acceleration at the seat (unweighted)"),
-    output!("hands.a_z", 504, Real, MS2, |o| o.hands_a_z, "Vertical acceleration at the handlebar (unweighted)"),
-    output!("hands.a_x", 505, Real, MS2, |o| o.hands_a_x, "Longitudinal acceleration at the handlebar (unweighted)"),
-    output!("feet.awz", 510, Real, MS2, |o| o.feet.awz, "Wk-weighted vertical acceleration at the feet"),
-    output!("feet.awx", 511, Real, MS2, |o| o.feet.awx, "Wd-weighted longitudinal acceleration at the feet"),
-    output!("feet.awz_rms", 512, Real, MS2, |o| o.feet.awz_rms, "r.m.s. of feet.awz since the start"),
-    output!("feet.awx_rms", 513, Real, MS2, |o| o.feet.awx_rms, "r.m.s. of feet.awx since the start"),
-    output!("feet.a_v", 514, Real, MS2, |o| o.feet.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the feet"),
-    output!("feet.vdv_z", 515, Real, Some("m/s1.75"), |o| o.feet.vdv_z, "Vibration dose value of feet.awz"),
-    output!("feet.vdv_x", 516, Real, Some("m/s1.75"), |o| o.feet.vdv_x, "Vibration dose value of feet.awx"),
-    output!("feet.mtvv_z", 517, Real, MS2, |o| o.feet.mtvv_z, "Maximum 1 s running r.m.s. of feet.awz"),
-    output!("feet.mtvv_x", 518, Real, MS2, |o| o.feet.mtvv_x, "Maximum 1 s running r.m.s. of feet.awx"),
-    output!("feet.crest_z", 519, Real, Some("1"), |o| o.feet.crest_z, "Crest factor of feet.awz"),
-    output!("feet.crest_x", 520, Real, Some("1"), |o| o.feet.crest_x, "Crest factor of feet.awx"),
-    output!("seat.awz", 530, Real, MS2, |o| o.seat.awz, "Wk-weighted vertical acceleration at the seat"),
-    output!("seat.awx", 531, Real, MS2, |o| o.seat.awx, "Wd-weighted longitudinal acceleration at the seat"),
-    output!("seat.awz_rms", 532, Real, MS2, |o| o.seat.awz_rms, "r.m.s. of seat.awz since the start"),
-    output!("seat.awx_rms", 533, Real, MS2, |o| o.seat.awx_rms, "r.m.s. of seat.awx since the start"),
-    output!("seat.a_v", 534, Real, MS2, |o| o.seat.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the seat"),
-    output!("seat.vdv_z", 535, Real, Some("m/s1.75"), |o| o.seat.vdv_z, "Vibration dose value of seat.awz"),
-    output!("seat.vdv_x", 536, Real, Some("m/s1.75"), |o| o.seat.vdv_x, "Vibration dose value of seat.awx"),
-    output!("seat.mtvv_z", 537, Real, MS2, |o| o.seat.mtvv_z, "Maximum 1 s running r.m.s. of seat.awz"),
-    output!("seat.mtvv_x", 538, Real, MS2, |o| o.seat.mtvv_x, "Maximum 1 s running r.m.s. of seat.awx"),
-    output!("seat.crest_z", 539, Real, Some("1"), |o| o.seat.crest_z, "Crest factor of seat.awz"),
-    output!("seat.crest_x", 540, Real, Some("1"), |o| o.seat.crest_x, "Crest factor of seat.awx"),
-    output!("comfort.index", 550, Real, MS2, |o| o.comfort_index, "Comfort index = feet.a_v"),
-    output!("comfort.category", 551, Integer, NONE, |o| o.comfort_category, "ISO 2631-1 Annex C: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable (highest band reached)"),
-    output!("health.index", 552, Real, MS2, |o| o.health_index, "Health index max(feet.awz_rms, 1.4 feet.awx_rms) (applied at the feet of a standing rider)"),
-    output!("health.zone", 553, Integer, NONE, |o| o.health_zone, "ISO 2631-1 Annex B caution zone: 0 below, 1 inside, 2 above"),
-    output!("health.lower", 554, Real, MS2, |o| o.health_lower, "Lower bound of the caution zone for the exposure"),
-    output!("health.upper", 555, Real, MS2, |o| o.health_upper, "Upper bound of the caution zone for the exposure"),
-    output!("body.z", 560, Real, M, |o| o.body_z, "Main body vertical displacement from static equilibrium"),
-    output!("body.pitch", 561, Real, Some("rad"), |o| o.body_pitch, "Main body pitch, nose up"),
-    output!("body.vz", 562, Real, Some("m/s"), |o| o.body_vz, "Main body vertical velocity"),
-    output!("body.pitch_rate", 563, Real, Some("rad/s"), |o| o.body_pitch_rate, "Main body pitch rate"),
-    output!("wheel_front.z", 564, Real, M, |o| o.wheel_front_z, "Front wheel vertical displacement from static equilibrium"),
-    output!("wheel_front.vz", 565, Real, Some("m/s"), |o| o.wheel_front_vz, "Front wheel vertical velocity"),
-    output!("tire.front_force", 566, Real, N, |o| o.tire_front_force, "Front tyre contact force, compression positive"),
-    output!("tire.rear_force", 567, Real, N, |o| o.tire_rear_force, "Rear tyre contact force, compression positive"),
-    output!("tire.front_contact", 568, Boolean, NONE, |o| o.tire_front_contact, "Front tyre on the road (linear contact force > 0)"),
-    output!("tire.rear_contact", 569, Boolean, NONE, |o| o.tire_rear_contact, "Rear tyre on the road (linear contact force > 0)"),
-    output!("suspension.force", 570, Real, N, |o| o.suspension_force, "Front suspension force (vertical component), tension positive"),
-    output!("fork.horizontal_force", 571, Real, N, |o| o.fork_horizontal_force, "Horizontal fork force F_s tan(alpha0) (paper eq. 8)"),
-    output!("distance", 572, Real, M, |o| o.distance, "Distance travelled"),
-    output!("road.front", 573, Real, M, |o| o.road_front, "Road height under the front wheel (built-in + external)"),
-    output!("road.rear", 574, Real, M, |o| o.road_rear, "Road height under the rear wheel (the front wheel's road one wheelbase later)"),
+    output!(Motion, "feet.a_z", 500, Real, MS2, |o| o.feet_a_z, "Vertical acceleration at the feet (unweighted)"),
+    output!(Motion, "feet.a_x", 501, Real, MS2, |o| o.feet_a_x, "Longitudinal acceleration at the feet (unweighted)"),
+    output!(Motion, "seat.a_z", 502, Real, MS2, |o| o.seat_a_z, "Vertical acceleration at the seat (unweighted)"),
+    output!(Motion, "seat.a_x", 503, Real, MS2, |o| o.seat_a_x, "Longitudinal acceleration at the seat (unweighted)"),
+    output!(Motion, "hands.a_z", 504, Real, MS2, |o| o.hands_a_z, "Vertical acceleration at the handlebar (unweighted)"),
+    output!(Motion, "hands.a_x", 505, Real, MS2, |o| o.hands_a_x, "Longitudinal acceleration at the handlebar (unweighted)"),
+    output!(Iso, "feet.awz", 510, Real, MS2, |o| o.feet.awz, "Wk-weighted vertical acceleration at the feet"),
+    output!(Iso, "feet.awx", 511, Real, MS2, |o| o.feet.awx, "Wd-weighted longitudinal acceleration at the feet"),
+    output!(Iso, "feet.awz_rms", 512, Real, MS2, |o| o.feet.awz_rms, "r.m.s. of feet.awz since the start"),
+    output!(Iso, "feet.awx_rms", 513, Real, MS2, |o| o.feet.awx_rms, "r.m.s. of feet.awx since the start"),
+    output!(Iso, "feet.a_v", 514, Real, MS2, |o| o.feet.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the feet"),
+    output!(Iso, "feet.vdv_z", 515, Real, Some("m/s1.75"), |o| o.feet.vdv_z, "Vibration dose value of feet.awz"),
+    output!(Iso, "feet.vdv_x", 516, Real, Some("m/s1.75"), |o| o.feet.vdv_x, "Vibration dose value of feet.awx"),
+    output!(Iso, "feet.mtvv_z", 517, Real, MS2, |o| o.feet.mtvv_z, "Maximum 1 s running r.m.s. of feet.awz"),
+    output!(Iso, "feet.mtvv_x", 518, Real, MS2, |o| o.feet.mtvv_x, "Maximum 1 s running r.m.s. of feet.awx"),
+    output!(Iso, "feet.crest_z", 519, Real, Some("1"), |o| o.feet.crest_z, "Crest factor of feet.awz"),
+    output!(Iso, "feet.crest_x", 520, Real, Some("1"), |o| o.feet.crest_x, "Crest factor of feet.awx"),
+    output!(Iso, "seat.awz", 530, Real, MS2, |o| o.seat.awz, "Wk-weighted vertical acceleration at the seat"),
+    output!(Iso, "seat.awx", 531, Real, MS2, |o| o.seat.awx, "Wd-weighted longitudinal acceleration at the seat"),
+    output!(Iso, "seat.awz_rms", 532, Real, MS2, |o| o.seat.awz_rms, "r.m.s. of seat.awz since the start"),
+    output!(Iso, "seat.awx_rms", 533, Real, MS2, |o| o.seat.awx_rms, "r.m.s. of seat.awx since the start"),
+    output!(Iso, "seat.a_v", 534, Real, MS2, |o| o.seat.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the seat"),
+    output!(Iso, "seat.vdv_z", 535, Real, Some("m/s1.75"), |o| o.seat.vdv_z, "Vibration dose value of seat.awz"),
+    output!(Iso, "seat.vdv_x", 536, Real, Some("m/s1.75"), |o| o.seat.vdv_x, "Vibration dose value of seat.awx"),
+    output!(Iso, "seat.mtvv_z", 537, Real, MS2, |o| o.seat.mtvv_z, "Maximum 1 s running r.m.s. of seat.awz"),
+    output!(Iso, "seat.mtvv_x", 538, Real, MS2, |o| o.seat.mtvv_x, "Maximum 1 s running r.m.s. of seat.awx"),
+    output!(Iso, "seat.crest_z", 539, Real, Some("1"), |o| o.seat.crest_z, "Crest factor of seat.awz"),
+    output!(Iso, "seat.crest_x", 540, Real, Some("1"), |o| o.seat.crest_x, "Crest factor of seat.awx"),
+    output!(Iso, "comfort.index", 550, Real, MS2, |o| o.comfort_index, "Comfort index = feet.a_v"),
+    output!(Iso, "comfort.category", 551, Integer, NONE, |o| o.comfort_category, "ISO 2631-1 Annex C: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable (highest band reached)"),
+    output!(Iso, "health.index", 552, Real, MS2, |o| o.health_index, "Health index max(feet.awz_rms, 1.4 feet.awx_rms) (applied at the feet of a standing rider)"),
+    output!(Iso, "health.zone", 553, Integer, NONE, |o| o.health_zone, "ISO 2631-1 Annex B caution zone: 0 below, 1 inside, 2 above"),
+    output!(Iso, "health.lower", 554, Real, MS2, |o| o.health_lower, "Lower bound of the caution zone for the exposure"),
+    output!(Iso, "health.upper", 555, Real, MS2, |o| o.health_upper, "Upper bound of the caution zone for the exposure"),
+    output!(Motion, "body.z", 560, Real, M, |o| o.body_z, "Main body vertical displacement from static equilibrium"),
+    output!(Motion, "body.pitch", 561, Real, Some("rad"), |o| o.body_pitch, "Main body pitch, nose up"),
+    output!(Motion, "body.vz", 562, Real, Some("m/s"), |o| o.body_vz, "Main body vertical velocity"),
+    output!(Motion, "body.pitch_rate", 563, Real, Some("rad/s"), |o| o.body_pitch_rate, "Main body pitch rate"),
+    output!(Motion, "wheel_front.z", 564, Real, M, |o| o.wheel_front_z, "Front wheel vertical displacement from static equilibrium"),
+    output!(Motion, "wheel_front.vz", 565, Real, Some("m/s"), |o| o.wheel_front_vz, "Front wheel vertical velocity"),
+    output!(Motion, "tire.front_force", 566, Real, N, |o| o.tire_front_force, "Front tyre contact force, compression positive"),
+    output!(Motion, "tire.rear_force", 567, Real, N, |o| o.tire_rear_force, "Rear tyre contact force, compression positive"),
+    output!(Motion, "tire.front_contact", 568, Boolean, NONE, |o| o.tire_front_contact, "Front tyre on the road (linear contact force > 0)"),
+    output!(Motion, "tire.rear_contact", 569, Boolean, NONE, |o| o.tire_rear_contact, "Rear tyre on the road (linear contact force > 0)"),
+    output!(Motion, "suspension.force", 570, Real, N, |o| o.suspension_force, "Front suspension force (vertical component), tension positive"),
+    output!(Motion, "fork.horizontal_force", 571, Real, N, |o| o.fork_horizontal_force, "Horizontal fork force F_s tan(alpha0) (paper eq. 8)"),
+    output!(Motion, "distance", 572, Real, M, |o| o.distance, "Distance travelled"),
+    output!(Motion, "road.front", 573, Real, M, |o| o.road_front, "Road height under the front wheel (built-in + external)"),
+    output!(Motion, "road.rear", 574, Real, M, |o| o.road_rear, "Road height under the rear wheel (the front wheel's road one wheelbase later)"),
 ];
 
 /// The variable with a value reference and base type.

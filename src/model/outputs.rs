@@ -146,9 +146,41 @@ impl ChannelIso {
     }
 }
 
+/// The two parts of [`Outputs`], each computed on its own: a master that reads only the
+/// motion (accelerations, forces, positions) at every step never pays for the ISO 2631-1
+/// statistics.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    /// Accelerations, forces, contact, body and wheel states, distance, road heights.
+    Motion,
+    /// The ISO 2631-1 results at the feet and seat, the comfort and health verdicts.
+    Iso,
+}
+
+impl Part {
+    /// Every part.
+    pub const ALL: [Part; 2] = [Part::Motion, Part::Iso];
+}
+
 impl Outputs {
     /// The outputs of a simulator at its current time.
     pub fn of(sim: &Simulator) -> Outputs {
+        let mut o = Outputs::default();
+        for part in Part::ALL {
+            o.update(part, sim);
+        }
+        o
+    }
+
+    /// Recomputes the fields of `part` from `sim`; the other part's fields are left as they are.
+    pub fn update(&mut self, part: Part, sim: &Simulator) {
+        match part {
+            Part::Motion => self.motion(sim),
+            Part::Iso => self.iso(sim),
+        }
+    }
+
+    fn motion(&mut self, sim: &Simulator) {
         let plant = sim.plant();
         let p = &plant.params;
         let mech = &plant.mech;
@@ -164,6 +196,31 @@ impl Outputs {
         }
         let ddq = mech.accelerations(f_s, f_front, f_rear);
         let acc = |pt: Point, axis| mech.point_acceleration(&ddq, pt, axis);
+        self.feet_a_z = acc(p.feet, Axis::Z);
+        self.feet_a_x = acc(p.feet, Axis::X);
+        self.seat_a_z = acc(p.seat, Axis::Z);
+        self.seat_a_x = acc(p.seat, Axis::X);
+        self.hands_a_z = acc(p.hands, Axis::Z);
+        self.hands_a_x = acc(p.hands, Axis::X);
+        self.body_z = q[0];
+        self.body_pitch = q[1];
+        self.body_vz = dq[0];
+        self.body_pitch_rate = dq[1];
+        self.wheel_front_z = q[2];
+        self.wheel_front_vz = dq[2];
+        self.tire_front_force = f_front;
+        self.tire_rear_force = f_rear;
+        self.tire_front_contact = front_contact;
+        self.tire_rear_contact = rear_contact;
+        self.suspension_force = f_s;
+        self.fork_horizontal_force = mech.fork_horizontal_force(f_s);
+        self.distance = sim.distance();
+        self.road_front = road.front;
+        self.road_rear = road.rear;
+    }
+
+    fn iso(&mut self, sim: &Simulator) {
+        let p = sim.params();
         let iso = ChannelIso::new(sim.channels(), sim.weighted(), sim.off_grid());
         // Channel order of CHANNELS: feet z, feet x, seat z, seat x.
         let (feet, seat) = (iso.point(0, 1), iso.point(2, 3));
@@ -175,36 +232,13 @@ impl Outputs {
             sim.elapsed().max(p.step)
         };
         let (health_lower, health_upper) = p.health.bounds(exposure);
-        Outputs {
-            feet_a_z: acc(p.feet, Axis::Z),
-            feet_a_x: acc(p.feet, Axis::X),
-            seat_a_z: acc(p.seat, Axis::Z),
-            seat_a_x: acc(p.seat, Axis::X),
-            hands_a_z: acc(p.hands, Axis::Z),
-            hands_a_x: acc(p.hands, Axis::X),
-            comfort_index: feet.a_v,
-            comfort_category: comfort_category(feet.a_v),
-            health_index,
-            health_zone: zone(health_index, health_lower, health_upper),
-            health_lower,
-            health_upper,
-            feet,
-            seat,
-            body_z: q[0],
-            body_pitch: q[1],
-            body_vz: dq[0],
-            body_pitch_rate: dq[1],
-            wheel_front_z: q[2],
-            wheel_front_vz: dq[2],
-            tire_front_force: f_front,
-            tire_rear_force: f_rear,
-            tire_front_contact: front_contact,
-            tire_rear_contact: rear_contact,
-            suspension_force: f_s,
-            fork_horizontal_force: mech.fork_horizontal_force(f_s),
-            distance: sim.distance(),
-            road_front: road.front,
-            road_rear: road.rear,
-        }
+        self.comfort_index = feet.a_v;
+        self.comfort_category = comfort_category(feet.a_v);
+        self.health_index = health_index;
+        self.health_zone = zone(health_index, health_lower, health_upper);
+        self.health_lower = health_lower;
+        self.health_upper = health_upper;
+        self.feet = feet;
+        self.seat = seat;
     }
 }
