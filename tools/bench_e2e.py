@@ -267,8 +267,8 @@ def part_a(fmu: Fmu, exe: Path | None, duration: float, repeat: int):
                  yes(rt_step >= TARGET_RT)))
     rows.append(("a", f"the same, instantiate → free, fixed costs included (fmpy loading the "
                       f"library, instance set-up with the road synthesis, free): "
-                      f"{fmt_s(min(walls))}, of which {fmt_s(min(walls) - min(steps))} "
-                      f"outside `doStep`",
+                      f"{fmt_s(min(walls))}, of which "
+                      f"{fmt_s(min(w - t for w, t in zip(walls, steps)))} outside `doStep`",
                  f"{fmt_x(duration / min(walls))} real time", "(per-ride latency)", ""))
     if rust:
         print(summary("profile_ride 1000", rust))
