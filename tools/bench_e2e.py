@@ -2,8 +2,9 @@
 run and written as a Markdown table to out/bench-e2e.md (and printed).
 
   a. the full model with the ISO 2631-1 evaluation, simulated seconds per wall second on one
-     core: a 1 km ride at 20 km/h (180 s) through fmpy's FMU2Slave with ONE doStep, timed from
-     instantiate to freeInstance (minus nothing); and the Rust simulator alone
+     core: a 1 km ride at 20 km/h (180 s) through fmpy's FMU2Slave with ONE doStep (the
+     throughput, judged against the target), the same timed from instantiate to freeInstance
+     (a short ride's fixed costs, reported apart); and the Rust simulator alone
      (target/release/examples/profile_ride 1000). Target >= 20,000x real time.
   b. the same ride with 1 ms communication steps (180,000 x doStep + getReal of 3 outputs)
      against the same loop on a trivial FMU that does nothing (bench/null-fmu, packed here
