@@ -5,6 +5,7 @@
 //! both ends of the step. The road under a wheel is known with its slope, so this is exact up to
 //! the O(h^4) interpolation error of the road itself, and stiff modes cost nothing extra.
 
+use nalgebra::linalg::balancing::{balance_parlett_reinsch, unbalance};
 use nalgebra::{DMatrix, DVector};
 
 /// One step's transition: `x(h) = phi * x(0) + g * hermite + gc`.
@@ -40,7 +41,6 @@ pub fn discretize(
     bc: &DVector<f64>,
     h: f64,
 ) -> Discrete {
-    assert!(h > 0.0);
     discretize_ladder(a, b, bd, bc, h, 0).remove(0)
 }
 
@@ -54,7 +54,7 @@ pub fn discretize(
 /// the tyre stiffness next to the integrator chain's ones made each squaring amplify rounding
 /// about fourfold (1e-10 of the largest entry after eight, and nonzeros where the filters'
 /// own transitions are exactly block diagonal). Balanced, every level agrees with a direct
-/// exponential to 1e-13 of its largest entry, as closely as two direct methods agree with each
+/// exponential to 3e-13 of its largest entry, as closely as two direct methods agree with each
 /// other, and zeros stay zeros (tests below and in `kernel::step_matrices`).
 pub fn discretize_ladder(
     a: &DMatrix<f64>,
@@ -66,62 +66,25 @@ pub fn discretize_ladder(
 ) -> Vec<Discrete> {
     assert!(h > 0.0 && levels <= 30);
     let aug = Augmented::new(a, b, bd, bc);
-    let d = balance(&aug.matrix);
-    let size = aug.matrix.nrows();
-    // M' = D^-1 M D, exp(M' t) = D^-1 exp(M t) D: powers of two, so exact both ways.
-    let scaled = DMatrix::from_fn(size, size, |i, j| aug.matrix[(i, j)] * d[j] / d[i]);
-    let unscale = |e: &DMatrix<f64>| DMatrix::from_fn(size, size, |i, j| e[(i, j)] * d[i] / d[j]);
+    // M' = D^-1 M D (Parlett and Reinsch, radix 2) and exp(M t) = D exp(M' t) D^-1: powers of
+    // two, so exact both ways.
+    let mut scaled = aug.matrix.clone();
+    let d = balance_parlett_reinsch(&mut scaled);
+    let unscaled = |e: &DMatrix<f64>| {
+        let mut e = e.clone();
+        unbalance(&mut e, &d);
+        e
+    };
     let mut len = h / (1u64 << levels) as f64;
     let mut e = (&scaled * len).exp();
-    let mut out = vec![aug.discrete(&unscale(&e), len)];
+    let mut out = vec![aug.discrete(&unscaled(&e), len)];
     for _ in 0..levels {
         e = &e * &e;
         len *= 2.0;
-        out.push(aug.discrete(&unscale(&e), len));
+        out.push(aug.discrete(&unscaled(&e), len));
     }
     out.reverse();
     out
-}
-
-/// Diagonal scaling by powers of two that makes row and column norms of `m` comparable
-/// (Parlett and Reinsch), as `d` with `D = diag(d)`.
-fn balance(m: &DMatrix<f64>) -> Vec<f64> {
-    let n = m.nrows();
-    let mut d = vec![1.0_f64; n];
-    loop {
-        let mut done = true;
-        for i in 0..n {
-            let (mut c, mut r) = (0.0, 0.0);
-            for j in 0..n {
-                if j != i {
-                    c += (m[(j, i)] * d[i] / d[j]).abs();
-                    r += (m[(i, j)] * d[j] / d[i]).abs();
-                }
-            }
-            if c == 0.0 || r == 0.0 {
-                continue;
-            }
-            let (mut f, s) = (1.0, c + r);
-            let (mut c2, mut r2) = (c, r);
-            while c2 < r2 / 2.0 {
-                c2 *= 2.0;
-                r2 /= 2.0;
-                f *= 2.0;
-            }
-            while c2 >= r2 * 2.0 {
-                c2 /= 2.0;
-                r2 *= 2.0;
-                f /= 2.0;
-            }
-            if c2 + r2 < 0.95 * s {
-                done = false;
-                d[i] *= f;
-            }
-        }
-        if done {
-            return d;
-        }
-    }
 }
 
 /// `x' = A x + B u + Bd u' + bc` with polynomial inputs as one autonomous system.

@@ -96,26 +96,7 @@ fn short_significand(x: f64) -> bool {
 /// about 1e-15, far below the errors that decide a grid size (~1e-7 of the highest
 /// harmonics' amplitude), and a tenth of the cost of 16 `sin_cos` (this runs per harmonic).
 fn unit_errors(theta: f64) -> [(f64, f64); ESTIMATE_POINTS] {
-    let theta2 = theta * theta;
-    let (sin_theta, cos_theta) = theta.sin_cos();
-    // Real part of the data (1, i theta, -theta^2) at 0 and e^{i theta} times it at 1, then the
-    // imaginary part.
-    let re_cell = Cell::new(
-        1.0,
-        0.0,
-        -theta2,
-        cos_theta,
-        -theta * sin_theta,
-        -theta2 * cos_theta,
-    );
-    let im_cell = Cell::new(
-        0.0,
-        theta,
-        0.0,
-        sin_theta,
-        theta * cos_theta,
-        -theta2 * sin_theta,
-    );
+    let (re_cell, im_cell) = unit_cells(theta);
     let (sin_1, cos_1) = (theta / (2 * ESTIMATE_POINTS) as f64).sin_cos();
     let (mut cos_t, mut sin_t) = (cos_1, sin_1);
     std::array::from_fn(|k| {
@@ -127,6 +108,30 @@ fn unit_errors(theta: f64) -> [(f64, f64); ESTIMATE_POINTS] {
         (cos_t, sin_t) = (cos_t * cos_1 - sin_t * sin_1, sin_t * cos_1 + cos_t * sin_1);
         (e_re * e_re + e_im * e_im, de_re * de_re + de_im * de_im)
     })
+}
+
+/// The interpolants of the real and imaginary parts of `e^{i*theta*t}` on the unit cell: the
+/// data (1, i theta, -theta^2) at 0 and e^{i theta} times it at 1.
+fn unit_cells(theta: f64) -> (Cell, Cell) {
+    let theta2 = theta * theta;
+    let (sin_theta, cos_theta) = theta.sin_cos();
+    let re = Cell::new(
+        1.0,
+        0.0,
+        -theta2,
+        cos_theta,
+        -theta * sin_theta,
+        -theta2 * cos_theta,
+    );
+    let im = Cell::new(
+        0.0,
+        theta,
+        0.0,
+        sin_theta,
+        theta * cos_theta,
+        -theta2 * sin_theta,
+    );
+    (re, im)
 }
 
 /// Estimated worst interpolation errors of height and of slope, relative to their r.m.s., on
@@ -394,24 +399,7 @@ mod tests {
     #[test]
     fn unit_errors_match_direct_evaluation() {
         for theta in [0.05, 0.2, 0.5, 0.785, 1.5] {
-            let (sin_theta, cos_theta) = f64::sin_cos(theta);
-            let theta2 = theta * theta;
-            let re = Cell::new(
-                1.0,
-                0.0,
-                -theta2,
-                cos_theta,
-                -theta * sin_theta,
-                -theta2 * cos_theta,
-            );
-            let im = Cell::new(
-                0.0,
-                theta,
-                0.0,
-                sin_theta,
-                theta * cos_theta,
-                -theta2 * sin_theta,
-            );
+            let (re, im) = unit_cells(theta);
             for (k, (e2, de2)) in unit_errors(theta).into_iter().enumerate() {
                 let t = (k + 1) as f64 / (2 * ESTIMATE_POINTS) as f64;
                 let (sin_t, cos_t) = (theta * t).sin_cos();
