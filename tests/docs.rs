@@ -1,0 +1,346 @@
+//! The repository documents itself: every `docs/<file>.md#<anchor>` cited in a tracked text
+//! file names a file and an anchor that exist, and nothing refers to files outside the
+//! repository (a reader who has only this repository must be able to follow every reference).
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Directories never searched when the file list has to come from walking the tree.
+const SKIPPED_DIRS: [&str; 6] = [".git", "target", ".venv", "out", "node_modules", "corpus"];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Tracked files (from `git ls-files`), or every file under the root outside
+/// [`SKIPPED_DIRS`] where git is not available (a source archive).
+fn repository_files() -> Vec<PathBuf> {
+    let root = root();
+    let listed = Command::new("git")
+        .args(["ls-files", "-z"])
+        .current_dir(&root)
+        .output()
+        .ok()
+        .filter(|o| o.status.success() && !o.stdout.is_empty());
+    match listed {
+        Some(out) => out
+            .stdout
+            .split(|b| *b == 0)
+            .filter(|p| !p.is_empty())
+            .map(|p| root.join(String::from_utf8_lossy(p).as_ref()))
+            // Deleted in the working tree but still in the index.
+            .filter(|p| p.is_file())
+            .collect(),
+        None => {
+            let mut files = Vec::new();
+            walk(&root, &mut files);
+            files
+        }
+    }
+}
+
+fn walk(dir: &Path, files: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let path = entry.path();
+        let name = entry.file_name();
+        if path.is_dir() {
+            if !SKIPPED_DIRS.contains(&name.to_string_lossy().as_ref()) {
+                walk(&path, files);
+            }
+        } else if path.is_file() {
+            files.push(path);
+        }
+    }
+}
+
+/// The text of every repository file that is UTF-8 text (images and other binaries skipped),
+/// with its path relative to the root.
+fn text_files() -> Vec<(String, String)> {
+    let root = root();
+    let mut texts: Vec<(String, String)> = repository_files()
+        .into_iter()
+        .filter_map(|path| {
+            let bytes = std::fs::read(&path).ok()?;
+            if bytes.contains(&0) {
+                return None;
+            }
+            let text = String::from_utf8(bytes).ok()?;
+            let rel = path.strip_prefix(&root).ok()?.to_string_lossy().replace('\\', "/");
+            Some((rel, text))
+        })
+        .collect();
+    texts.sort();
+    texts
+}
+
+fn is_path_char(c: char) -> bool {
+    c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.' | '/')
+}
+
+fn is_anchor_char(c: char) -> bool {
+    c.is_ascii_alphanumeric() || matches!(c, '_' | '-')
+}
+
+/// Every `docs/<file>.md#<anchor>` in `text`, as (`docs/<file>.md`, anchor).
+fn citations(text: &str) -> Vec<(String, String)> {
+    let mut found = Vec::new();
+    for (start, _) in text.match_indices("docs/") {
+        // A longer name ending in `docs/` (`mydocs/`) is not the repository's docs folder;
+        // `../docs/` from a subfolder is.
+        let before = text[..start].chars().next_back();
+        if before.is_some_and(|c| is_path_char(c) && c != '.' && c != '/') {
+            continue;
+        }
+        let rest = &text[start..];
+        let path_len = rest.find(|c: char| !is_path_char(c)).unwrap_or(rest.len());
+        let path = &rest[..path_len];
+        // `#` directly after the path; the anchor runs to the first character no slug holds.
+        let Some(after) = rest[path_len..].strip_prefix('#') else {
+            continue;
+        };
+        let anchor_len = after.find(|c: char| !is_anchor_char(c)).unwrap_or(after.len());
+        let anchor = &after[..anchor_len];
+        if path.ends_with(".md") && !anchor.is_empty() {
+            found.push((path.to_string(), anchor.to_string()));
+        }
+    }
+    found
+}
+
+/// GitHub's anchor for a heading: lower case, punctuation dropped (letters, digits, `-` and
+/// `_` kept), spaces to hyphens.
+fn slug(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Anchors a Markdown file defines: `<a id="...">` and its headings' slugs (a repeated slug
+/// gets `-1`, `-2`, ... as on GitHub). Headings inside fenced code blocks are not headings.
+fn anchors(markdown: &str) -> HashSet<String> {
+    let mut defined = HashSet::new();
+    for (start, _) in markdown.match_indices("<a id=\"") {
+        let rest = &markdown[start + "<a id=\"".len()..];
+        if let Some(end) = rest.find('"') {
+            defined.insert(rest[..end].to_string());
+        }
+    }
+    let mut in_fence = false;
+    let mut seen: HashSet<String> = HashSet::new();
+    for line in markdown.lines() {
+        if line.trim_start().starts_with("```") {
+            in_fence = !in_fence;
+            continue;
+        }
+        if in_fence {
+            continue;
+        }
+        let hashes = line.chars().take_while(|c| *c == '#').count();
+        if !(1..=6).contains(&hashes) || !line[hashes..].starts_with(' ') {
+            continue;
+        }
+        let base = slug(&line[hashes..]);
+        let mut s = base.clone();
+        let mut n = 0;
+        while seen.contains(&s) {
+            n += 1;
+            s = format!("{base}-{n}");
+        }
+        seen.insert(s.clone());
+        defined.insert(s);
+    }
+    defined
+}
+
+#[test]
+fn slugs_and_anchors_follow_github() {
+    assert_eq!(slug(" Equations of motion"), "equations-of-motion");
+    assert_eq!(slug(" ISO 2631-1 metrics"), "iso-2631-1-metrics");
+    assert_eq!(slug(" What the FMU does (choices)"), "what-the-fmu-does-choices");
+    let md = "<a id=\"frame\"></a>\n## Coordinates\n# Top\n## Top\n```\n# not a heading\n```\n";
+    let got = anchors(md);
+    let want: HashSet<String> = ["frame", "coordinates", "top", "top-1"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    assert_eq!(got, want);
+}
+
+#[test]
+fn citations_are_parsed_exactly() {
+    let text = "see docs/model.md#tyre-contact, `docs/model.md#numerics`) and \
+                docs/model.md#<anchor> or mydocs/x.md#y, ../docs/a.md#b and docs/study-report.md.";
+    assert_eq!(
+        citations(text),
+        vec![
+            ("docs/model.md".to_string(), "tyre-contact".to_string()),
+            ("docs/model.md".to_string(), "numerics".to_string()),
+            ("docs/a.md".to_string(), "b".to_string()),
+        ]
+    );
+}
+
+#[test]
+fn every_cited_docs_anchor_exists() {
+    let files = text_files();
+    assert!(
+        files.iter().any(|(p, _)| p == "docs/model.md"),
+        "docs/model.md is missing from the repository"
+    );
+    let mut cited = 0;
+    let mut broken = Vec::new();
+    for (path, text) in &files {
+        for (doc, anchor) in citations(text) {
+            cited += 1;
+            let Some((_, target)) = files.iter().find(|(p, _)| *p == doc) else {
+                broken.push(format!("{path}: {doc}#{anchor}: no such file"));
+                continue;
+            };
+            if !anchors(target).contains(&anchor) {
+                broken.push(format!("{path}: {doc}#{anchor}: no such anchor"));
+            }
+        }
+    }
+    assert!(broken.is_empty(), "broken citations:\n{}", broken.join("\n"));
+    eprintln!("{cited} citations of docs/*.md#anchor, all resolved");
+}
+
+/// Targets of the Markdown links `](target)` in `text` that point into Markdown: `#anchor`
+/// (this file) or `path.md#anchor` / `path.md` relative to the file; web links are skipped.
+fn markdown_links(text: &str) -> Vec<(String, Option<String>)> {
+    let mut links = Vec::new();
+    for (start, _) in text.match_indices("](") {
+        let rest = &text[start + 2..];
+        let target = &rest[..rest.find([')', ' ']).unwrap_or(rest.len())];
+        if target.contains("://") || target.starts_with("mailto:") {
+            continue;
+        }
+        let (file, anchor) = match target.split_once('#') {
+            Some((file, anchor)) => (file, Some(anchor.to_string())),
+            None => (target, None),
+        };
+        if file.is_empty() || file.ends_with(".md") {
+            links.push((file.to_string(), anchor));
+        }
+    }
+    links
+}
+
+/// `rel` (with `..` and `.` parts) relative to the folder of `from`, both from the root.
+fn resolve(from: &str, rel: &str) -> String {
+    let mut parts: Vec<&str> = from.split('/').collect();
+    parts.pop();
+    for part in rel.split('/') {
+        match part {
+            "." | "" => {}
+            ".." => {
+                parts.pop();
+            }
+            p => parts.push(p),
+        }
+    }
+    parts.join("/")
+}
+
+#[test]
+fn markdown_links_are_parsed() {
+    let text = "[a](#x) [b](model.md#numerics) [c](../README.md) [d](https://e.org/f.md#g) \
+                [h](study/fig.png)";
+    assert_eq!(
+        markdown_links(text),
+        vec![
+            (String::new(), Some("x".to_string())),
+            ("model.md".to_string(), Some("numerics".to_string())),
+            ("../README.md".to_string(), None),
+        ]
+    );
+    assert_eq!(resolve("docs/architecture.md", "model.md"), "docs/model.md");
+    assert_eq!(resolve("docs/architecture.md", "../README.md"), "README.md");
+    assert_eq!(resolve("README.md", "docs/model.md"), "docs/model.md");
+}
+
+#[test]
+fn markdown_links_resolve() {
+    let files = text_files();
+    let mut broken = Vec::new();
+    for (path, text) in files.iter().filter(|(p, _)| p.ends_with(".md")) {
+        for (file, anchor) in markdown_links(text) {
+            let target = if file.is_empty() {
+                path.clone()
+            } else {
+                resolve(path, &file)
+            };
+            let Some((_, target_text)) = files.iter().find(|(p, _)| *p == target) else {
+                broken.push(format!("{path}: {file}: no such file"));
+                continue;
+            };
+            if let Some(anchor) = anchor {
+                if !anchors(target_text).contains(&anchor) {
+                    broken.push(format!("{path}: {file}#{anchor}: no such anchor"));
+                }
+            }
+        }
+    }
+    assert!(broken.is_empty(), "broken Markdown links:\n{}", broken.join("\n"));
+}
+
+/// Text that points outside the repository; built from parts so this file does not match.
+fn outside_references() -> Vec<String> {
+    vec![
+        ["..", "/shared"].concat(),
+        ["SPEC", ".md"].concat(),
+        ["SPEC", " §"].concat(),
+        ["SPEC", " section"].concat(),
+    ]
+}
+
+/// Whether `text` has `word` with no letter, digit or `_` on either side.
+fn has_word(text: &str, word: &str) -> bool {
+    let word_char = |c: char| c.is_alphanumeric() || c == '_';
+    text.match_indices(word).any(|(i, _)| {
+        let before = text[..i].chars().next_back();
+        let after = text[i + word.len()..].chars().next();
+        !before.is_some_and(word_char) && !after.is_some_and(word_char)
+    })
+}
+
+#[test]
+fn word_search_respects_boundaries() {
+    let spec = ["SP", "EC"].concat();
+    assert!(has_word(&format!("the {spec} equations"), &spec));
+    assert!(has_word(&format!("({spec})"), &spec));
+    assert!(!has_word(&format!("{spec}IFIC {spec}_X X{spec}"), &spec));
+}
+
+#[test]
+fn nothing_refers_outside_the_repository() {
+    let patterns = outside_references();
+    // The name of the specification the docs were written from, which is not in the repository.
+    let spec = ["SP", "EC"].concat();
+    let mut offending = Vec::new();
+    for (path, text) in text_files() {
+        for (n, line) in text.lines().enumerate() {
+            let hit = patterns.iter().find(|p| line.contains(p.as_str()));
+            if hit.is_some() || has_word(line, &spec) {
+                offending.push(format!("{path}:{}: {}", n + 1, line.trim()));
+            }
+        }
+    }
+    assert!(
+        offending.is_empty(),
+        "{} lines refer outside the repository (cite docs/model.md#<anchor> instead):\n{}",
+        offending.len(),
+        offending.join("\n")
+    );
+}
