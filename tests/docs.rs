@@ -179,10 +179,12 @@ fn slugs_and_anchors_follow_github() {
 
 #[test]
 fn citations_are_parsed_exactly() {
-    let text = "see docs/model.md#tyre-contact, `docs/model.md#numerics`) and \
-                docs/model.md#<anchor> or mydocs/x.md#y, ../docs/a.md#b and docs/study-report.md.";
+    // Written with a placeholder so that this file cites nothing itself.
+    let text = "see D/model.md#tyre-contact, `D/model.md#numerics`) and \
+                D/model.md#<anchor> or myD/x.md#y, ../D/a.md#b and D/study-report.md."
+        .replace('D', "docs");
     assert_eq!(
-        citations(text),
+        citations(&text),
         vec![
             ("docs/model.md".to_string(), "tyre-contact".to_string()),
             ("docs/model.md".to_string(), "numerics".to_string()),
@@ -295,13 +297,20 @@ fn markdown_links_resolve() {
     assert!(broken.is_empty(), "broken Markdown links:\n{}", broken.join("\n"));
 }
 
-/// Text that points outside the repository; built from parts so this file does not match.
+/// The name of the specification the docs were first written from, which is not in the
+/// repository; built from parts (as is everything below) so that this file does not match.
+fn spec() -> String {
+    ["SP", "EC"].concat()
+}
+
+/// Text that points outside the repository.
 fn outside_references() -> Vec<String> {
+    let spec = spec();
     vec![
         ["..", "/shared"].concat(),
-        ["SPEC", ".md"].concat(),
-        ["SPEC", " §"].concat(),
-        ["SPEC", " section"].concat(),
+        format!("{spec}.md"),
+        format!("{spec} §"),
+        format!("{spec} section"),
     ]
 }
 
@@ -317,7 +326,7 @@ fn has_word(text: &str, word: &str) -> bool {
 
 #[test]
 fn word_search_respects_boundaries() {
-    let spec = ["SP", "EC"].concat();
+    let spec = spec();
     assert!(has_word(&format!("the {spec} equations"), &spec));
     assert!(has_word(&format!("({spec})"), &spec));
     assert!(!has_word(&format!("{spec}IFIC {spec}_X X{spec}"), &spec));
@@ -326,8 +335,7 @@ fn word_search_respects_boundaries() {
 #[test]
 fn nothing_refers_outside_the_repository() {
     let patterns = outside_references();
-    // The name of the specification the docs were written from, which is not in the repository.
-    let spec = ["SP", "EC"].concat();
+    let spec = spec();
     let mut offending = Vec::new();
     for (path, text) in text_files() {
         for (n, line) in text.lines().enumerate() {
