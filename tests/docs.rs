@@ -69,7 +69,11 @@ fn text_files() -> Vec<(String, String)> {
                 return None;
             }
             let text = String::from_utf8(bytes).ok()?;
-            let rel = path.strip_prefix(&root).ok()?.to_string_lossy().replace('\\', "/");
+            let rel = path
+                .strip_prefix(&root)
+                .ok()?
+                .to_string_lossy()
+                .replace('\\', "/");
             Some((rel, text))
         })
         .collect();
@@ -102,7 +106,9 @@ fn citations(text: &str) -> Vec<(String, String)> {
         let Some(after) = rest[path_len..].strip_prefix('#') else {
             continue;
         };
-        let anchor_len = after.find(|c: char| !is_anchor_char(c)).unwrap_or(after.len());
+        let anchor_len = after
+            .find(|c: char| !is_anchor_char(c))
+            .unwrap_or(after.len());
         let anchor = &after[..anchor_len];
         if path.ends_with(".md") && !anchor.is_empty() {
             found.push((path.to_string(), anchor.to_string()));
@@ -167,7 +173,10 @@ fn anchors(markdown: &str) -> HashSet<String> {
 fn slugs_and_anchors_follow_github() {
     assert_eq!(slug(" Equations of motion"), "equations-of-motion");
     assert_eq!(slug(" ISO 2631-1 metrics"), "iso-2631-1-metrics");
-    assert_eq!(slug(" What the FMU does (choices)"), "what-the-fmu-does-choices");
+    assert_eq!(
+        slug(" What the FMU does (choices)"),
+        "what-the-fmu-does-choices"
+    );
     let md = "<a id=\"frame\"></a>\n## Coordinates\n# Top\n## Top\n```\n# not a heading\n```\n";
     let got = anchors(md);
     let want: HashSet<String> = ["frame", "coordinates", "top", "top-1"]
@@ -214,7 +223,11 @@ fn every_cited_docs_anchor_exists() {
             }
         }
     }
-    assert!(broken.is_empty(), "broken citations:\n{}", broken.join("\n"));
+    assert!(
+        broken.is_empty(),
+        "broken citations:\n{}",
+        broken.join("\n")
+    );
     eprintln!("{cited} citations of docs/*.md#anchor, all resolved");
 }
 
@@ -294,7 +307,11 @@ fn markdown_links_resolve() {
             }
         }
     }
-    assert!(broken.is_empty(), "broken Markdown links:\n{}", broken.join("\n"));
+    assert!(
+        broken.is_empty(),
+        "broken Markdown links:\n{}",
+        broken.join("\n")
+    );
 }
 
 /// The name of the specification the docs were first written from, which is not in the
