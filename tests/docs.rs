@@ -7,7 +7,18 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Directories never searched when the file list has to come from walking the tree.
-const SKIPPED_DIRS: [&str; 6] = [".git", "target", ".venv", "out", "node_modules", "corpus"];
+const SKIPPED_DIRS: [&str; 10] = [
+    ".git",
+    "target",
+    ".venv",
+    "out",
+    "node_modules",
+    "corpus",
+    "__pycache__",
+    ".pytest_cache",
+    ".mypy_cache",
+    ".ruff_cache",
+];
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -200,6 +211,43 @@ fn citations_are_parsed_exactly() {
             ("docs/a.md".to_string(), "b".to_string()),
         ]
     );
+}
+
+/// The sections of docs/model.md that the code cites: stable, whether cited today or not.
+const MODEL_ANCHORS: [&str; 18] = [
+    "frame",
+    "mechanics",
+    "suspension",
+    "tyre-contact",
+    "point-kinematics",
+    "parameters",
+    "initial-state",
+    "road",
+    "road-amplitude",
+    "external-road",
+    "iso-weighting",
+    "iso-metrics",
+    "comfort",
+    "health",
+    "numerics",
+    "contact-changes",
+    "fmi-interface",
+    "study",
+];
+
+#[test]
+fn model_documentation_keeps_its_stable_anchors() {
+    let files = text_files();
+    let (_, model) = files
+        .iter()
+        .find(|(p, _)| p == "docs/model.md")
+        .expect("docs/model.md is in the repository");
+    let missing: Vec<&str> = MODEL_ANCHORS
+        .iter()
+        .copied()
+        .filter(|a| !model.contains(&format!("<a id=\"{a}\"></a>")))
+        .collect();
+    assert!(missing.is_empty(), "docs/model.md lost anchors {missing:?}");
 }
 
 #[test]
