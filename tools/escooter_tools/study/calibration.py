@@ -12,11 +12,14 @@ the speeds at a comfort index of 1.5 m/s2, computed two ways:
 from __future__ import annotations
 
 import math
-from typing import Dict, List, Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
+import pandas as pd
 
 from . import design, regression
+
+Point = tuple[float, float]
 
 LEVEL = 1.5  # m/s2
 # paper Table 12 [km/h]; rigid DE is "< 5" (None: only checked for being below 5 km/h)
@@ -28,33 +31,36 @@ I_PITCH_GRID = [6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 17.2, 18.0, 20.0, 22.0, 25.0, 
                 40.0]  # kg m2
 ALPHA0_GRID_DEG = [0.0, 15.0, 30.0]
 SPEED_CLAMP = (1.0, 100.0)  # km/h, keeps the objective finite for a curve that never crosses
-ISO_OVER_PAPER = math.sqrt(2 * math.pi)  # iso amplitudes are this much larger (SPEC §2)
+# iso amplitudes are this much larger (docs/model.md#road-amplitude)
+ISO_OVER_PAPER = math.sqrt(2 * math.pi)
 
 
-def grid(i_pitch: Sequence[float] = I_PITCH_GRID,
-         alpha0: Sequence[float] = ALPHA0_GRID_DEG) -> List[tuple]:
+def grid(default: Point, i_pitch: Sequence[float] = I_PITCH_GRID,
+         alpha0: Sequence[float] = ALPHA0_GRID_DEG) -> list[Point]:
+    """The (I_pitch, alpha0) grid, with the FMU's defaults `default` on it."""
     pts = [(float(i), float(a)) for i in i_pitch for a in alpha0]
-    default = (design.I_PITCH_DEFAULT, design.ALPHA0_DEFAULT_DEG)
     return pts if default in pts else pts + [default]
 
 
-def rides(points: Sequence[tuple], seed: int = 1, group: str = "flexible") -> List[Dict]:
+def rides(defaults: design.Defaults, points: Sequence[Point], seed: int = 1,
+          group: str = "flexible") -> list[design.Ride]:
     out = []
     for i_pitch, alpha0 in points:
-        out += design.calibration_rides(i_pitch, alpha0, "paper", False, seed, group=group)
+        out += design.calibration_rides(defaults, i_pitch, alpha0, "paper", False, seed,
+                                        group=group)
     return out
 
 
-def speeds(df, level: float = LEVEL) -> Dict[str, float]:
+def speeds(df: pd.DataFrame, level: float = LEVEL) -> dict[str, float]:
     """road -> speed at `level` by interpolating the rides (extrapolated if needed), for one
     grid point's rows."""
     out = {}
     for road, g in df.groupby("road", sort=False):
-        out[road] = regression.extrapolated_crossing(g["speed_kmh"], g["comfort.index"], level)
+        out[str(road)] = regression.extrapolated_crossing(g["speed_kmh"], g["comfort.index"], level)
     return out
 
 
-def model_speeds(df, level: float = LEVEL) -> Dict[str, float]:
+def model_speeds(df: pd.DataFrame, level: float = LEVEL) -> dict[str, float]:
     """road -> speed at `level` from ln(index) = a + B ln(v) + C ln(R) fitted to one grid
     point's rows (the paper's model at a fixed tyre and suspension)."""
     X = np.column_stack([np.ones(len(df)), np.log(df["speed_kmh"]), np.log(df["R"])])
@@ -62,11 +68,11 @@ def model_speeds(df, level: float = LEVEL) -> Dict[str, float]:
     out = {}
     for road, g in df.groupby("road", sort=False):
         R = float(g["R"].iloc[0])
-        out[road] = float(math.exp((math.log(level) - a - c * math.log(R)) / b))
+        out[str(road)] = float(math.exp((math.log(level) - a - c * math.log(R)) / b))
     return out
 
 
-def log_error(ours: Dict[str, float], paper: Dict[str, float | None]) -> float:
+def log_error(ours: Mapping[str, float], paper: Mapping[str, float | None]) -> float:
     total = 0.0
     for road, ref in paper.items():
         v = ours.get(road, math.nan)
@@ -79,14 +85,13 @@ def log_error(ours: Dict[str, float], paper: Dict[str, float | None]) -> float:
     return total
 
 
-def evaluate(df, group: str = "flexible"):
+def evaluate(df: pd.DataFrame, group: str = "flexible") -> pd.DataFrame:
     """Objective per grid point, for both conventions: 'paper' from the rides themselves and
     'iso' from the same rides scaled by sqrt(2*pi) (exact: the linear tyre makes every r.m.s.
     proportional to the road amplitude). Returns a pandas DataFrame, one row per grid point."""
-    import pandas as pd
     rows = []
     for (i_pitch, alpha0), g in df.groupby(["I_pitch", "alpha0_deg"], sort=True):
-        row = {"I_pitch": i_pitch, "alpha0_deg": alpha0}
+        row: dict[str, float] = {"I_pitch": i_pitch, "alpha0_deg": alpha0}
         for conv, level in (("paper", LEVEL), ("iso", LEVEL / ISO_OVER_PAPER)):
             for how, fn in (("raw", speeds), ("model", model_speeds)):
                 v = fn(g, level)
@@ -97,11 +102,11 @@ def evaluate(df, group: str = "flexible"):
     return pd.DataFrame(rows)
 
 
-def best(table, conv: str = "paper", how: str = "model"):
+def best(table: pd.DataFrame, conv: str = "paper", how: str = "model") -> pd.Series:
     """The grid point with the smallest squared log-error."""
     return table.loc[table[f"{conv}:{how}:sse"].idxmin()]
 
 
-def at(table, i_pitch: float, alpha0: float):
+def at(table: pd.DataFrame, i_pitch: float, alpha0: float) -> pd.Series | None:
     m = table[(table["I_pitch"] == i_pitch) & (table["alpha0_deg"] == alpha0)]
     return m.iloc[0] if len(m) else None

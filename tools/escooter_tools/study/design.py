@@ -1,4 +1,4 @@
-"""The paper's design of experiments (SPEC §5) as a list of rides.
+"""The paper's design of experiments (docs/model.md#study) as a list of rides.
 
 5 roads x 5 speeds x 4 tyre stiffnesses x 5 front-suspension levels = 500 rides of 1 km:
 375 on flexible tyres (tire.k 1.3e5, 2.4e5, 3.5e5 N/m) and 125 on the rigid tyre (1e6 N/m).
@@ -16,7 +16,13 @@ from __future__ import annotations
 
 import math
 import random
-from typing import Dict, List, Sequence
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from ..fmu import Value
+
+Ride = dict[str, Any]
 
 ROADS = {"AB": 2e-6, "BC": 8e-6, "CD": 32e-6, "DE": 128e-6, "EF": 512e-6}  # road.phi0 [m3]
 SPEEDS_KMH = [5.0, 10.0, 15.0, 20.0, 25.0]
@@ -26,23 +32,47 @@ NAMED_SUSPENSIONS = [1.3e5, 2.4e5, 3.5e5, 1e6]  # suspension.k [N/m], named by t
 FIFTH_SUSPENSION = 6.75e5  # our choice, see the module docstring
 DISTANCE_M = 1000.0
 AMPLITUDES = {"iso": 1, "paper": 2}  # road.amplitude
-# reference tyre / suspension for the Table 12 speeds: the FMU's defaults (paper's pneumatic
-# tyre at 60 psi, middle commercial spring); the rigid group keeps the same suspension
-REFERENCE = {"flexible": (1.3e5, 2.4e5), "rigid": (RIGID_TYRE, 2.4e5)}
-# the paper's two unknown parameters, as assumed by the project (SPEC §1)
-I_PITCH_DEFAULT = 17.2  # kg m2
-ALPHA0_DEFAULT_DEG = 15.0
 
 
-def suspension_levels(fifth: float = FIFTH_SUSPENSION) -> List[float]:
+@dataclass(frozen=True)
+class Defaults:
+    """The FMU's default parameters the study builds on, read from its model description:
+    the reference tyre and suspension of the Table 12 speeds (the paper's pneumatic tyre at
+    60 psi, the middle commercial spring; the rigid group keeps the same suspension) and the
+    two parameters the paper does not give (docs/model.md#parameters)."""
+
+    tire_k: float  # N/m
+    suspension_k: float  # N/m
+    i_pitch: float  # kg m2
+    alpha0_deg: float
+    parameters: Mapping[str, Value]  # every parameter's start value
+
+    @classmethod
+    def from_starts(cls, starts: Mapping[str, Value]) -> Defaults:
+        return cls(tire_k=float(starts["tire.k"]), suspension_k=float(starts["suspension.k"]),
+                   i_pitch=float(starts["body.I_pitch"]),
+                   alpha0_deg=math.degrees(float(starts["fork.alpha0"])),
+                   parameters=dict(starts))
+
+    def reference(self, group: str) -> tuple[float, float]:
+        """(tire.k, suspension.k) of the Table 12 speeds for the flexible or rigid group."""
+        return (self.tire_k if group == "flexible" else RIGID_TYRE, self.suspension_k)
+
+    @property
+    def unknowns(self) -> tuple[float, float]:
+        """(body.I_pitch [kg m2], fork.alpha0 [deg]) as assumed by the FMU's defaults."""
+        return (self.i_pitch, self.alpha0_deg)
+
+
+def suspension_levels(fifth: float = FIFTH_SUSPENSION) -> list[float]:
     return sorted(set(NAMED_SUSPENSIONS) | {float(fifth)})
 
 
 def ride(road: str, speed_kmh: float, tire_k: float, suspension_k: float, amplitude: str,
-         liftoff: bool, seed: int, extra: Dict[str, float] | None = None) -> Dict[str, object]:
+         liftoff: bool, seed: int, extra: Mapping[str, float] | None = None) -> Ride:
     """One ride: the bookkeeping columns plus `params`, the FMU start values to set."""
     speed = speed_kmh / 3.6
-    params: Dict[str, object] = {
+    params: dict[str, Value] = {
         "speed": speed,
         "road.phi0": ROADS[road],
         "road.amplitude": AMPLITUDES[amplitude],
@@ -67,10 +97,10 @@ def ride(road: str, speed_kmh: float, tire_k: float, suspension_k: float, amplit
 
 
 def build(amplitude: str = "paper", liftoff: bool = True, seed: int = 1,
-          fifth: float = FIFTH_SUSPENSION) -> List[Dict[str, object]]:
+          fifth: float = FIFTH_SUSPENSION) -> list[Ride]:
     """The 500 rides of one study (one amplitude convention, one tyre model), in paper order:
     flexible tyres first (375), then the rigid tyre (125)."""
-    rides = []
+    rides: list[Ride] = []
     for tire_k in [*FLEXIBLE_TYRES, RIGID_TYRE]:
         for suspension_k in suspension_levels(fifth):
             for road in ROADS:
@@ -79,7 +109,7 @@ def build(amplitude: str = "paper", liftoff: bool = True, seed: int = 1,
     return rides
 
 
-def subset(rides: Sequence[Dict[str, object]], n: int | None, seed: int = 1) -> List[Dict[str, object]]:
+def subset(rides: Sequence[Ride], n: int | None, seed: int = 1) -> list[Ride]:
     """The first n rides of the design shuffled with `seed` (all of them when n is None)."""
     rides = list(rides)
     if n is None or n >= len(rides):
@@ -90,9 +120,9 @@ def subset(rides: Sequence[Dict[str, object]], n: int | None, seed: int = 1) -> 
 
 
 def studies(amplitudes: Sequence[str], liftoffs: Sequence[bool], seed: int, fifth: float,
-            n: int | None) -> Dict[str, List[Dict[str, object]]]:
+            n: int | None) -> dict[str, list[Ride]]:
     """name -> rides, one 500-ride study (or its subset) per amplitude x tyre model."""
-    out = {}
+    out: dict[str, list[Ride]] = {}
     for amp in amplitudes:
         for lo in liftoffs:
             out[study_name(amp, lo)] = subset(build(amp, lo, seed, fifth), n, seed)
@@ -104,13 +134,13 @@ def study_name(amplitude: str, liftoff: bool | str) -> str:
     return f"{amplitude}-liftoff-{lo}"
 
 
-def calibration_rides(i_pitch: float, alpha0_deg: float, amplitude: str = "paper",
-                      liftoff: bool = False, seed: int = 1,
+def calibration_rides(defaults: Defaults, i_pitch: float, alpha0_deg: float,
+                      amplitude: str = "paper", liftoff: bool = False, seed: int = 1,
                       roads: Sequence[str] = ("AB", "BC", "CD", "DE"),
-                      group: str = "flexible") -> List[Dict[str, object]]:
+                      group: str = "flexible") -> list[Ride]:
     """The reduced design of the calibration: roads AB..DE x 5 speeds at the reference tyre and
     suspension, with body.I_pitch and fork.alpha0 set."""
-    tire_k, suspension_k = REFERENCE[group]
+    tire_k, suspension_k = defaults.reference(group)
     extra = {"body.I_pitch": float(i_pitch), "fork.alpha0": math.radians(alpha0_deg)}
     out = []
     for road in roads:

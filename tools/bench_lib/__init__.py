@@ -1,1 +1,0 @@
-"""Helpers of tools/bench-e2e: python_ride, the numpy/scipy reference ride."""
