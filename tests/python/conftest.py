@@ -8,7 +8,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import masters  # noqa: E402
+import masters
 
 
 @pytest.fixture(scope="session")

@@ -10,21 +10,21 @@ from __future__ import annotations
 import csv
 import json
 import math
-import shutil
 import subprocess
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
-from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Slave
+from fmpy import simulate_fmu
 
-ROOT = Path(__file__).resolve().parents[2]
-FMU_PATH = ROOT / "target" / "fmu" / "escooter.fmu"
+from escooter_tools.fmu import Model
+from escooter_tools.paths import FMU, ROOT
 
-Result = Dict[str, np.ndarray]
-InputFn = Callable[[float], Dict[str, float]]
+FMU_PATH = FMU
+
+Result = dict[str, np.ndarray]
+InputFn = Callable[[float], dict[str, float]]
 
 
 @dataclass(frozen=True)
@@ -34,8 +34,8 @@ class Scenario:
     name: str
     stop_time: float
     step: float
-    start_values: Dict[str, object] = field(default_factory=dict)
-    inputs: Optional[InputFn] = None
+    start_values: dict[str, object] = field(default_factory=dict)
+    inputs: InputFn | None = None
 
     @property
     def n_steps(self) -> int:
@@ -45,11 +45,11 @@ class Scenario:
         """Communication points t_n = n * step, n = 0..n_steps."""
         return np.array([n * self.step for n in range(self.n_steps + 1)])
 
-    def input_values(self, t: float) -> Dict[str, float]:
+    def input_values(self, t: float) -> dict[str, float]:
         return self.inputs(t) if self.inputs else {}
 
 
-def sine_road_varying_speed(t: float) -> Dict[str, float]:
+def sine_road_varying_speed(t: float) -> dict[str, float]:
     """External road 0.01*sin(2*pi*t) m and a speed swinging 15..25 km/h."""
     return {
         "road_height": 0.01 * math.sin(2 * math.pi * t),
@@ -65,19 +65,20 @@ SCENARIOS = [BUILTIN_ROAD, EXTERNAL_INPUTS]
 
 # --------------------------------------------------------------------------- model description
 
-def variable_types(fmu: Path) -> Dict[str, str]:
+def variable_types(fmu: Path) -> dict[str, str]:
     """name -> FMI type ('Real', 'Integer', 'Boolean', 'Enumeration', 'String')."""
-    return {v.name: v.type for v in read_model_description(str(fmu)).modelVariables}
+    with Model(fmu) as model:
+        return {name: str(v.type) for name, v in model.variables.items()}
 
 
-def output_names(fmu: Path) -> List[str]:
-    md = read_model_description(str(fmu))
-    return [v.name for v in md.modelVariables if v.causality == "output"]
+def output_names(fmu: Path) -> list[str]:
+    with Model(fmu) as model:
+        return model.names("output")
 
 
 # --------------------------------------------------------------------------- (a) simulate_fmu
 
-def input_signals(scenario: Scenario) -> Optional[np.ndarray]:
+def input_signals(scenario: Scenario) -> np.ndarray | None:
     """The scenario's inputs sampled at every communication point, as fmpy wants them."""
     if scenario.inputs is None:
         return None
@@ -97,57 +98,34 @@ def run_simulate_fmu(fmu: Path, scenario: Scenario, names: Sequence[str]) -> Res
 # --------------------------------------------------------------------------- (b) FMU2Slave loop
 
 class LowLevelMaster:
-    """fmpy's FMU2Slave driven by hand, with switches for awkward-but-legal master habits."""
+    """fmpy's FMU2Slave driven by hand (through escooter_tools.fmu), with switches for
+    awkward-but-legal master habits."""
 
     def __init__(self, fmu: Path):
-        self.md = read_model_description(str(fmu))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.unzipdir = extract(str(fmu))
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                               modelIdentifier=self.md.coSimulation.modelIdentifier,
-                               instanceName="escooter")
-        self.slave.instantiate()
+        self.model = Model(fmu)
+        self.md = self.model.md
+        self.vars = self.model.variables
+        self.instance = self.model.instantiate()
+        self.slave = self.instance.slave
 
     def close(self) -> None:
-        self.slave.freeInstance()
-        shutil.rmtree(self.unzipdir, ignore_errors=True)
+        self.instance.free()
+        self.model.close()
 
-    def __enter__(self) -> "LowLevelMaster":
+    def __enter__(self) -> LowLevelMaster:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
-    def set(self, values: Dict[str, object]) -> None:
-        for name, value in values.items():
-            var = self.vars[name]
-            vr = [var.valueReference]
-            if var.type == "Real":
-                self.slave.setReal(vr, [float(value)])
-            elif var.type in ("Integer", "Enumeration"):
-                self.slave.setInteger(vr, [int(value)])
-            elif var.type == "Boolean":
-                self.slave.setBoolean(vr, [bool(value)])
-            else:
-                raise TypeError(f"{name}: unsupported type {var.type}")
+    def set(self, values: dict[str, object]) -> None:
+        self.instance.set(values)
 
-    def get(self, names: Sequence[str]) -> List[float]:
-        out = []
-        for name in names:
-            var = self.vars[name]
-            vr = [var.valueReference]
-            if var.type == "Real":
-                out.append(self.slave.getReal(vr)[0])
-            elif var.type in ("Integer", "Enumeration"):
-                out.append(float(self.slave.getInteger(vr)[0]))
-            elif var.type == "Boolean":
-                out.append(float(bool(self.slave.getBoolean(vr)[0])))
-            else:
-                raise TypeError(f"{name}: unsupported type {var.type}")
-        return out
+    def get(self, names: Sequence[str]) -> list[float]:
+        return self.instance.get(names)
 
     def initialize(self, scenario: Scenario, set_stop_time: bool = True,
-                   read_in_init: Sequence[str] = ()) -> List[float]:
+                   read_in_init: Sequence[str] = ()) -> list[float]:
         """setupExperiment / start values / init mode with inputs; returns the `read_in_init`
         values read inside initialization mode."""
         self.slave.setupExperiment(startTime=0.0,
@@ -180,7 +158,8 @@ class LowLevelMaster:
         self.slave.reset()
 
 
-def to_result(times: Sequence[float], names: Sequence[str], rows: Sequence[Sequence[float]]) -> Result:
+def to_result(times: Sequence[float], names: Sequence[str],
+              rows: Sequence[Sequence[float]]) -> Result:
     table = np.asarray(rows, dtype=float).reshape(len(rows), len(names))
     out = {"time": np.asarray(times, dtype=float)}
     out.update({n: table[:, j] for j, n in enumerate(names)})
@@ -230,7 +209,7 @@ def run_libcosim(fmu: Path, scenario: Scenario, names: Sequence[str]) -> Result:
                CosimVariableType.INTEGER: observer.last_integer_values,
                CosimVariableType.BOOLEAN: observer.last_boolean_values}
 
-    def read() -> List[float]:
+    def read() -> list[float]:
         return [float(getters[variables[n][1]](index, [variables[n][0]])[0]) for n in names]
 
     def override_inputs(t: float) -> None:
@@ -274,7 +253,7 @@ class EcosMaster:
     def close(self) -> None:
         self.sim.free()
 
-    def __enter__(self) -> "EcosMaster":
+    def __enter__(self) -> EcosMaster:
         return self
 
     def __exit__(self, *exc) -> None:
@@ -283,13 +262,13 @@ class EcosMaster:
     def ident(self, name: str) -> str:
         return f"{self.instance}::{name}"
 
-    def set(self, values: Dict[str, object]) -> None:
+    def set(self, values: dict[str, object]) -> None:
         for name, value in values.items():
             kind = self.types[name]
             cast = float if kind == "Real" else bool if kind == "Boolean" else int
             self._set[kind](self.ident(name), cast(value))
 
-    def get(self, names: Sequence[str]) -> List[float]:
+    def get(self, names: Sequence[str]) -> list[float]:
         return [float(self._get[self.types[n]](self.ident(n))) for n in names]
 
     def run(self, scenario: Scenario, names: Sequence[str]) -> Result:
@@ -347,7 +326,7 @@ def read_csv(path: Path) -> Result:
 
 
 def run_rust_fmi(fmu: Path, scenario: Scenario, names: Sequence[str], workdir: Path,
-                 binary: Optional[Path] = None) -> Result:
+                 binary: Path | None = None) -> Result:
     binary = binary or fmi_master_binary()
     out = workdir / f"rust-{scenario.name}.csv"
     cmd = [str(binary), str(fmu), repr(scenario.stop_time), repr(scenario.step), str(out),
@@ -399,7 +378,7 @@ def max_rel_disagreement(a: Result, b: Result, names: Sequence[str]) -> tuple:
     return worst
 
 
-def mismatches(a: Result, b: Result, names: Sequence[str]) -> List[str]:
+def mismatches(a: Result, b: Result, names: Sequence[str]) -> list[str]:
     """Human-readable list of the variables where the results disagree beyond RTOL / ATOL."""
     ia, ib = on_common_times(a, b)
     problems = []

@@ -15,15 +15,15 @@ and u(t): the derivative ride should sit next to the staircase and far from the 
 """
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Dict, List, Sequence
 
 import numpy as np
 import pytest
-from fmpy import read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 import masters
+from escooter_tools.fmu import Model
 from masters import LowLevelMaster, Scenario
 
 T = 1.0  # ride duration [s], one large communication step
@@ -38,7 +38,7 @@ class Ramp:
     var: str
     u0: float
     rate: float
-    start_values: Dict[str, object] = field(default_factory=dict)
+    start_values: dict[str, object] = field(default_factory=dict)
 
     def value(self, t: float) -> float:
         return self.u0 + self.rate * t
@@ -79,7 +79,7 @@ def ramp_ride(fmu, ramp: Ramp, points: Sequence[float], with_derivative: bool,
     return out
 
 
-def grid(step: float) -> List[float]:
+def grid(step: float) -> list[float]:
     n = int(round(T / step))
     return [k * step for k in range(n + 1)]
 
@@ -90,7 +90,7 @@ def rides(fmu, outputs):
     how = {"derivative": ([0.0, T], True), "staircase": (grid(H), False), "held": ([0.0, T], False)}
     cache = {}
 
-    def get(ramp: Ramp, kind: str) -> Dict[str, float]:
+    def get(ramp: Ramp, kind: str) -> dict[str, float]:
         if (ramp.name, kind) not in cache:
             points, deriv = how[kind]
             values = ramp_ride(fmu, ramp, points, deriv, outputs)
@@ -101,14 +101,13 @@ def rides(fmu, outputs):
 
 
 def test_fmu_can_interpolate_inputs_and_fmpy_can_give_derivatives(fmu):
-    md = read_model_description(str(fmu))
-    assert md.coSimulation.canInterpolateInputs
-    assert callable(getattr(FMU2Slave, "setRealInputDerivatives", None))
-    assert {"road_height", "speed"} <= {v.name for v in md.modelVariables
-                                        if v.causality == "input"}
+    with Model(fmu) as model:
+        assert model.md.coSimulation.canInterpolateInputs
+        assert callable(getattr(FMU2Slave, "setRealInputDerivatives", None))
+        assert {"road_height", "speed"} <= set(model.names("input"))
 
 
-def errors(rides, ramp: Ramp, kind: str) -> Dict[str, float]:
+def errors(rides, ramp: Ramp, kind: str) -> dict[str, float]:
     ref, other = rides(ramp, "derivative"), rides(ramp, kind)
     return {n: abs(other[n] - ref[n]) for n in POSITIONS}
 
@@ -170,9 +169,9 @@ def test_ramp_with_derivative_is_independent_of_the_step(rides, fmu, outputs, ra
 
 
 def read_model_variable_start(fmu, name: str) -> float:
-    var = {v.name: v for v in read_model_description(str(fmu)).modelVariables}[name]
-    return float(var.start)
+    with Model(fmu) as model:
+        return model.real_start(name)
 
 
-def fmt(errs: Dict[str, float]) -> str:
+def fmt(errs: dict[str, float]) -> str:
     return ", ".join(f"{n} {e:.2e}" for n, e in errs.items())

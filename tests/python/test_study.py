@@ -6,18 +6,15 @@ linear, and the regression on synthetic data with known coefficients."""
 
 import math
 import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+from scipy import stats
 
-TOOLS = Path(__file__).resolve().parents[2] / "tools"
-sys.path.insert(0, str(TOOLS))
-
-import study  # noqa: E402
-from study_lib import design, regression  # noqa: E402
-from study_lib.runner import Runner  # noqa: E402
+from escooter_tools.study import cli as study
+from escooter_tools.study import design, regression
+from escooter_tools.study.runner import Runner
 
 RMS_OUTPUTS = [f"{p}.{q}" for p in ("feet", "seat")
                for q in ("awz_rms", "awx_rms", "a_v", "vdv_z", "vdv_x", "mtvv_z", "mtvv_x")]
@@ -128,6 +125,42 @@ def test_fit_recovers_known_coefficients_flexible():
     for k, want in KNOWN.items():
         assert noisy.coef[k] == pytest.approx(want, rel=1e-2, abs=1e-3), k
     assert 0.99999 < noisy.adj_r2 < 1.0
+
+
+def test_fit_confidence_intervals_are_the_textbook_ones():
+    """The 95 % intervals and adjusted R² equal the OLS formulas evaluated independently with
+    numpy and scipy (t quantile, s² (XᵀX)⁻¹), and they cover the known coefficients."""
+    index, v, R, kw, kfs = synthetic(KNOWN, noise=1e-2, seed=4)
+    f = regression.fit(index, v, R, kw, kfs)
+    X = np.column_stack([np.ones_like(v), np.log(v), np.log(R), 1 / kw, 1 / kfs])
+    y = np.log(index)
+    beta, *_ = np.linalg.lstsq(X, y, rcond=None)
+    n, p = X.shape
+    resid = y - X @ beta
+    s2 = resid @ resid / (n - p)
+    half = stats.t.ppf(0.975, n - p) * np.sqrt(np.diag(s2 * np.linalg.inv(X.T @ X)))
+    signs = {"A": -1.0, "B": 1.0, "C": 1.0, "D": 1.0, "E": 1.0}
+    for j, k in enumerate(["A", "B", "C", "D", "E"]):
+        centre = signs[k] * beta[j]
+        assert f.coef[k] == pytest.approx(centre, rel=1e-9, abs=1e-12), k
+        lo, hi = f.ci[k]
+        assert lo == pytest.approx(centre - half[j], rel=1e-9), k
+        assert hi == pytest.approx(centre + half[j], rel=1e-9), k
+        assert lo < KNOWN[k] < hi, k
+    r2 = 1 - resid @ resid / np.sum((y - y.mean()) ** 2)
+    assert f.adj_r2 == pytest.approx(1 - (1 - r2) * (n - 1) / (n - p), rel=1e-12)
+
+
+def test_speed_interval_brackets_the_speed_and_narrows_with_less_noise():
+    wide = regression.fit(*synthetic(KNOWN, noise=5e-2, seed=2))
+    narrow = regression.fit(*synthetic(KNOWN, noise=5e-3, seed=2))
+    for f in (wide, narrow):
+        v = f.speed_at(1.5, 8, 1.3, 2.4)
+        lo, hi = f.speed_interval(1.5, 8, 1.3, 2.4)
+        assert lo < v < hi
+    w_lo, w_hi = wide.speed_interval(1.5, 8, 1.3, 2.4)
+    n_lo, n_hi = narrow.speed_interval(1.5, 8, 1.3, 2.4)
+    assert (n_hi - n_lo) < 0.3 * (w_hi - w_lo)
 
 
 def test_fit_rigid_drops_the_tyre_term():

@@ -23,12 +23,11 @@ import subprocess
 import sys
 import tempfile
 
+import matplotlib
 import numpy as np
 
-import matplotlib
-
 matplotlib.use("Agg")  # headless: only files are written
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
 # ISO 8608 class boundaries, phi0 in m^3 at Omega0 = 1 rad/m (SPEC section 2).
 ISO_CLASS_BOUNDARIES = [("AB", 2e-6), ("BC", 8e-6), ("CD", 32e-6), ("DE", 128e-6), ("EF", 512e-6)]

@@ -1,8 +1,9 @@
-"""The paper's e-scooter comfort and health study (SPEC §5) through an external FMI master.
+"""The paper's e-scooter comfort and health study (docs/model.md#study) through an external
+FMI master.
 
 Runs the 500-ride design (5 roads AB..EF x 5 speeds x tyre stiffness 1.3e5, 2.4e5, 3.5e5
 flexible / 1e6 rigid x 5 front-suspension levels, 1 km each) on the escooter FMU with fmpy's
-FMU2Slave API, in parallel on Dask: a local cluster on all cores, or any Dask scheduler
+FMU2Slave API (escooter_tools.fmu), in parallel on Dask: a local cluster on all cores, or any Dask scheduler
 (`--scheduler tcp://host:8786`) to spread the rides over machines. One ride = one doStep: the
 FMU computes ISO 2631-1 internally. Then fits the paper's regression models (eqs. 20-26),
 computes the speeds at a comfort index of 1.5 m/s2 (paper Table 12), calibrates the two unknown
@@ -16,24 +17,26 @@ copied to docs/study-report.md with the PNGs in docs/study/.
 from __future__ import annotations
 
 import argparse
-import math
+import hashlib
+import json
 import shutil
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
+import pandas as pd
+from distributed import Client
 
-from study_lib import calibration, design, regression  # noqa: E402
-from study_lib.runner import Runner, connect  # noqa: E402
+from ..fmu import Model
+from ..paths import FMU, OUT, ROOT
+from . import analysis, calibration, design
+from .runner import Runner, connect
 
-INDICES = ["comfort.index", "health.index"]
 
-
-def parse_args(argv):
-    p = argparse.ArgumentParser(description=__doc__,
+def parse_args(argv: Sequence[str]) -> argparse.Namespace:
+    p = argparse.ArgumentParser(prog="tools/study", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None,
@@ -55,7 +58,7 @@ def parse_args(argv):
                    help="doSteps per ride (default 1: the whole ride in one step)")
     p.add_argument("--calibrate", choices=["auto", "yes", "no"], default="auto",
                    help="grid search of body.I_pitch and fork.alpha0 (auto: full design only)")
-    p.add_argument("--out", type=Path, default=ROOT / "out" / "study", help="output folder")
+    p.add_argument("--out", type=Path, default=OUT / "study", help="output folder")
     p.add_argument("--docs", type=Path, default=None,
                    help="also copy the report here (default: docs/ for the full design)")
     p.add_argument("--no-docs", action="store_true", help="never copy the report to docs/")
@@ -63,7 +66,7 @@ def parse_args(argv):
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--report-only", action="store_true",
                    help="no rides: rebuild tables and report from the files in --out")
-    p.add_argument("--fmu", type=Path, default=ROOT / "target" / "fmu" / "escooter.fmu")
+    p.add_argument("--fmu", type=Path, default=FMU)
     args = p.parse_args(argv)
     if args.subset is not None and args.subset < 1:
         p.error("--subset must be >= 1")
@@ -76,84 +79,23 @@ def parse_args(argv):
     return args
 
 
-def choices(value: str, both: list) -> list:
+def choices(value: str, both: list[str]) -> list[str]:
     return both if value == "both" else [value]
 
 
-def fmu_info(fmu: Path) -> dict:
-    """What identifies the FMU the rides ran on (for the report)."""
-    import hashlib
-    from fmpy import read_model_description
-    md = read_model_description(str(fmu))
-    start = {v.name: v.start for v in md.modelVariables}
-    return {"path": str(fmu), "guid": md.guid,
-            "sha256": hashlib.sha256(Path(fmu).read_bytes()).hexdigest(),
-            "solver_step": float(start.get("solver.step") or "nan"),
-            "generation": md.generationDateAndTime or ""}
+def fmu_info(fmu: Path) -> dict[str, Any]:
+    """What identifies the FMU the rides ran on, and its default parameters (for the report
+    and for --report-only, which may run without the FMU)."""
+    with Model(fmu) as model:
+        return {"path": str(fmu), "guid": model.guid,
+                "sha256": hashlib.sha256(Path(fmu).read_bytes()).hexdigest(),
+                "solver_step": model.real_start("solver.step"),
+                "generation": model.md.generationDateAndTime or "",
+                "parameters": model.starts("parameter")}
 
 
-def fit_all(df):
-    """(study, index, group) -> Fit, for groups with enough rows to fit."""
-    fits = {}
-    for study, ds in df.groupby("study", sort=False):
-        for group, dg in ds.groupby("group", sort=False):
-            n_terms = 5 if group == "flexible" else 4
-            if len(dg) < n_terms + 2 or dg["speed_kmh"].nunique() < 2 or dg["R"].nunique() < 2:
-                continue
-            for index in INDICES:
-                fits[(study, index, group)] = regression.fit_frame(dg, index)
-    return fits
-
-
-def fits_table(fits):
-    import pandas as pd
-    rows = []
-    for (study, index, group), f in fits.items():
-        rows.append({"study": study, "index": index, "group": group, "n": f.n, **f.coef,
-                     "r2": f.r2, "adj_r2": f.adj_r2})
-    return pd.DataFrame(rows, columns=["study", "index", "group", "n", "A", "B", "C", "D", "E",
-                                       "r2", "adj_r2"])
-
-
-def table12(df, fits):
-    """Speeds at a comfort index of 1.5 m/s2 per study, group and road: from the fitted model
-    at the reference tyre/suspension, and by interpolating the raw simulated rides there."""
-    import pandas as pd
-    rows = []
-    for study, ds in df.groupby("study", sort=False):
-        for group in ("flexible", "rigid"):
-            kw, kfs = design.REFERENCE[group]
-            f = fits.get((study, "comfort.index", group))
-            for road in ["AB", "BC", "CD", "DE", "EF"]:
-                R = design.ROADS[road] / 1e-6
-                ref = ds[(ds["road"] == road) & (ds["tire.k"] == kw) & (ds["suspension.k"] == kfs)]
-                raw = (regression.crossing_speed(ref["speed_kmh"], ref["comfort.index"],
-                                                 calibration.LEVEL)
-                       if ref["speed_kmh"].nunique() == len(design.SPEEDS_KMH) else math.nan)
-                model = f.speed_at(calibration.LEVEL, R, kw / 1e5, kfs / 1e5) if f else math.nan
-                paper = calibration.PAPER_TABLE12[group].get(road, math.nan)
-                rows.append({"study": study, "group": group, "road": road, "model": model,
-                             "raw": raw, "paper": -math.inf if paper is None else paper})
-    return pd.DataFrame(rows)
-
-
-def liftoff_effect(df):
-    """Per amplitude convention: rides whose results differ between lift-off on and off (a
-    tyre left the road at least once) and the ratio of their comfort indices."""
-    import pandas as pd
-    keys = ["amplitude", "road", "speed_kmh", "tire.k", "suspension.k"]
-    on = df[df["liftoff"] == "on"]
-    off = df[df["liftoff"] == "off"]
-    both = on.merge(off, on=keys, suffixes=(":on", ":off"), how="inner")
-    if both.empty:
-        return None
-    both["ratio"] = both["comfort.index:on"] / both["comfort.index:off"]
-    both["differs"] = (both["ratio"] - 1).abs() > 1e-9
-    return pd.DataFrame(both)
-
-
-def run_studies(runner, studies, progress_note=""):
-    import pandas as pd
+def run_studies(runner: Runner, studies: dict[str, list[design.Ride]],
+                progress_note: str = "") -> tuple[pd.DataFrame, pd.DataFrame]:
     frames, timings = [], []
     for name, rides in studies.items():
         rows, wall = runner.run(rides, desc=name)
@@ -169,7 +111,7 @@ def run_studies(runner, studies, progress_note=""):
     return pd.concat(frames, ignore_index=True), pd.DataFrame(timings)
 
 
-def write_table(df, out: Path, stem: str) -> list:
+def write_table(df: pd.DataFrame, out: Path, stem: str) -> list[Path]:
     paths = [out / f"{stem}.csv"]
     df.to_csv(paths[0], index=False)
     try:
@@ -181,7 +123,7 @@ def write_table(df, out: Path, stem: str) -> list:
     return paths
 
 
-def main(argv=None, client=None) -> int:
+def main(argv: Sequence[str] | None = None, client: Client | None = None) -> int:
     """Run the study; `client` (a dask.distributed.Client) overrides --workers/--scheduler."""
     args = parse_args(sys.argv[1:] if argv is None else argv)
     if args.report_only:
@@ -191,6 +133,7 @@ def main(argv=None, client=None) -> int:
         return 1
     t_start = time.perf_counter()
     info = fmu_info(args.fmu)
+    defaults = design.Defaults.from_starts(info["parameters"])
     amplitudes = choices(args.amplitude, ["iso", "paper"])
     liftoffs = [x == "on" for x in choices(args.liftoff, ["on", "off"])]
     studies = design.studies(amplitudes, liftoffs, args.seed, args.fifth_suspension, args.subset)
@@ -215,29 +158,27 @@ def main(argv=None, client=None) -> int:
         calibrate = args.calibrate == "yes" or (args.calibrate == "auto" and full)
         cal = cal_rigid = seeds = None
         if calibrate:
-            import pandas as pd
-            pts = calibration.grid()
-            rows, wall = runner.run(calibration.rides(pts, args.seed), desc="calibration")
+            pts = calibration.grid(defaults.unknowns)
+            rows, wall = runner.run(calibration.rides(defaults, pts, args.seed),
+                                    desc="calibration")
             cal_rows = pd.DataFrame(rows)
             cal = calibration.evaluate(cal_rows)
             print(f"calibration: {len(pts)} (I_pitch, alpha0) points x 20 rides in {wall:.1f} s")
             timings.loc[len(timings)] = {"study": "calibration", "rides": len(rows),
                                          "wall_s": wall, "ride_s": cal_rows["stop_time"].sum(),
                                          "failed": int((cal_rows["error"] != "").sum())}
-            check = {(design.I_PITCH_DEFAULT, design.ALPHA0_DEFAULT_DEG)}
+            check = {defaults.unknowns}
             for how in ("model", "raw"):
                 b = calibration.best(cal, "paper", how)
                 check.add((float(b["I_pitch"]), float(b["alpha0_deg"])))
-            check = sorted(check)
-            rigid_rows, _ = runner.run(calibration.rides(check, args.seed, "rigid"),
-                                       desc="calibration-rigid")
+            rigid_rows, _ = runner.run(calibration.rides(defaults, sorted(check), args.seed,
+                                                         "rigid"), desc="calibration-rigid")
             cal_rigid = calibration.evaluate(pd.DataFrame(rigid_rows), "rigid")
-            seed_rides = []
+            seed_rides: list[design.Ride] = []
             for liftoff in (False, True):
                 for s in range(1, 9):
-                    seed_rides += design.calibration_rides(design.I_PITCH_DEFAULT,
-                                                           design.ALPHA0_DEFAULT_DEG, "paper",
-                                                           liftoff, s, roads=("AB",))
+                    seed_rides += design.calibration_rides(defaults, *defaults.unknowns,
+                                                           "paper", liftoff, s, roads=("AB",))
                     for r in seed_rides[-5:]:
                         r["seed"] = s
             seed_rows, _ = runner.run(seed_rides, desc="road-seeds")
@@ -252,16 +193,15 @@ def main(argv=None, client=None) -> int:
     for frame, stem in ((cal_rigid, "calibration-rigid"), (seeds, "road-seeds")):
         if frame is not None:
             frame.to_csv(args.out / f"{stem}.csv", index=False)
-    (args.out / "fmu.json").write_text(__import__("json").dumps(info, indent=1))
+    (args.out / "fmu.json").write_text(json.dumps(info, indent=1))
     return analyse(args, df, timings, cal, cal_rigid, seeds, nworkers, where, written, t_start,
                    info)
 
 
-def report_only(args) -> int:
-    import pandas as pd
+def report_only(args: argparse.Namespace) -> int:
     t_start = time.perf_counter()
 
-    def load(stem):
+    def load(stem: str) -> pd.DataFrame | None:
         path = args.out / f"{stem}.csv"
         return pd.read_csv(path, keep_default_na=False, na_values=[""]) if path.is_file() else None
 
@@ -278,30 +218,41 @@ def report_only(args) -> int:
     full = len(df) % 500 == 0 and args.subset is None
     args.subset = None if full else len(df)
     info_path = args.out / "fmu.json"
-    info = __import__("json").loads(info_path.read_text()) if info_path.is_file() else {}
+    if info_path.is_file():
+        info = json.loads(info_path.read_text())
+    elif args.fmu.is_file():
+        info = fmu_info(args.fmu)
+    else:
+        print(f"study: neither {info_path} nor {args.fmu}: no default parameters",
+              file=sys.stderr)
+        return 1
     return analyse(args, df, timings, load("calibration"), load("calibration-rigid"),
                    load("road-seeds"), nworkers, "from saved results", [], t_start, info)
 
 
-def analyse(args, df, timings, cal, cal_rigid, seeds, nworkers, where, written, t_start,
-            info) -> int:
+def analyse(args: argparse.Namespace, df: pd.DataFrame, timings: pd.DataFrame,
+            cal: pd.DataFrame | None, cal_rigid: pd.DataFrame | None, seeds: pd.DataFrame | None,
+            nworkers: int, where: str, written: list[Path], t_start: float,
+            info: dict[str, Any]) -> int:
     full = args.subset is None
-    fits = fit_all(df)
-    ft = fits_table(fits)
-    t12 = table12(df, fits)
+    defaults = design.Defaults.from_starts(info["parameters"])
+    fits = analysis.fit_all(df)
+    ft = analysis.fits_table(fits)
+    t12 = analysis.table12(df, fits, defaults)
     ft.to_csv(args.out / "fits.csv", index=False)
     t12.to_csv(args.out / "table12.csv", index=False)
     timings.to_csv(args.out / "timings.csv", index=False)
     if cal is not None:
         cal.to_csv(args.out / "calibration.csv", index=False)
-    print_summary(ft, t12, cal, timings)
+    analysis.print_summary(ft, t12, cal, timings, defaults)
     if not args.no_report:
-        from study_lib import report
+        from . import report
+
         ctx = report.Context(df=df, fits=fits, fits_table=ft, table12=t12, timings=timings,
                              calibration=cal, calibration_rigid=cal_rigid, seeds=seeds,
-                             liftoff=liftoff_effect(df), fifth=args.fifth_suspension,
+                             liftoff=analysis.liftoff_effect(df), fifth=args.fifth_suspension,
                              nworkers=nworkers, where=where, seed=args.seed, subset=args.subset,
-                             steps=args.steps, fmu=info)
+                             steps=args.steps, defaults=defaults, fmu=info)
         md = report.write(ctx, args.out, img_prefix="")
         written.append(md)
         docs = None if args.no_docs else (args.docs or (ROOT / "docs" if full else None))
@@ -314,35 +265,6 @@ def analyse(args, df, timings, cal, cal_rigid, seeds, nworkers, where, written, 
     print("wrote " + ", ".join(str(p) for p in written))
     print(f"total wall time {time.perf_counter() - t_start:.1f} s")
     return 0
-
-
-def print_summary(ft, t12, cal, timings) -> None:
-    if not ft.empty:
-        print("\nregression ln(index) = -A + B ln(v) + C ln(R) + D/k_w + E/k_fs "
-              "(v km/h, R = phi0/1e-6, k in 1e5 N/m)")
-        for _, r in ft.iterrows():
-            print(f"  {r['study']:<20} {r['index']:<14} {r['group']:<8} A={r['A']:8.3f} "
-                  f"B={r['B']:6.3f} C={r['C']:6.3f} D={r['D']:7.3f} E={r['E']:7.3f} "
-                  f"adjR2={r['adj_r2']:.3f}")
-    if t12["raw"].notna().any() or t12["model"].notna().any():
-        print("\nspeed [km/h] at comfort index 1.5 m/s2 (model / raw / paper)")
-        for (study, group), g in t12.groupby(["study", "group"], sort=False):
-            cells = [f"{r['road']} {regression.fmt_speed(r['model'])} / "
-                     f"{regression.fmt_speed(r['raw'])} / {regression.fmt_speed(r['paper'])}"
-                     for _, r in g.iterrows() if r["road"] != "EF"]
-            print(f"  {study:<20} {group:<8} " + "; ".join(cells))
-    if cal is not None:
-        print("\ncalibration against Table 12 flexible (AB 20, BC 14, CD 10, DE 7 km/h):")
-        for conv in ("paper", "iso"):
-            for how in ("model", "raw"):
-                b = calibration.best(cal, conv, how)
-                d = calibration.at(cal, design.I_PITCH_DEFAULT, design.ALPHA0_DEFAULT_DEG)
-                print(f"  {conv:<5} {how:<5} best I_pitch = {b['I_pitch']:g} kg m2, alpha0 = "
-                      f"{b['alpha0_deg']:g} deg: sse {b[f'{conv}:{how}:sse']:.3f} ("
-                      + ", ".join(f"{r} {b[f'{conv}:{how}:{r}']:.1f}" for r in ["AB", "BC", "CD", "DE"])
-                      + f"); assumed 17.2/15: sse {d[f'{conv}:{how}:sse']:.3f}")
-    print("\nwall time per study: " + ", ".join(
-        f"{r['study']} {r['wall_s']:.1f} s ({r['rides']} rides)" for _, r in timings.iterrows()))
 
 
 if __name__ == "__main__":

@@ -1,22 +1,22 @@
-"""Undamped natural frequencies of the linear 3-DOF model of SPEC §1 (body heave, body pitch,
-front wheel), to explain trends of the study: which modes sit in the ISO 2631-1 Wk band."""
+"""Undamped natural frequencies of the linear 3-DOF model of docs/model.md#mechanics (body
+heave, body pitch, front wheel), to explain trends of the study: which modes sit in the
+ISO 2631-1 Wk band."""
 
 from __future__ import annotations
 
 import math
-from typing import List
+from collections.abc import Mapping
 
 import numpy as np
 
-DEFAULTS = {"frame.mass": 10.741, "rider.mass": 71.0, "tire.mass": 1.0,
-            "geometry.wheelbase": 1.083, "body.x_cg": 0.0198, "body.I_pitch": 17.2,
-            "fork.alpha0": math.radians(15.0), "tire.k": 1.3e5, "suspension.k": 2.4e5}
+from ..fmu import Value
 
 
-def frequencies(**over) -> List[float]:
-    """Natural frequencies [Hz], ascending, for the SPEC §1 equations with `over` replacing
-    the default parameters (FMI names with '.' written as '_': tire_k=1e6)."""
-    p = dict(DEFAULTS)
+def frequencies(defaults: Mapping[str, Value], **over: float) -> list[float]:
+    """Natural frequencies [Hz], ascending, for the docs/model.md#mechanics equations at the
+    FMU's default parameters `defaults` (FMI name -> value), with `over` replacing some of
+    them (FMI names with '.' written as '_': tire_k=1e6)."""
+    p = {k: float(v) for k, v in defaults.items()}
     p.update({k.replace("_", ".", 1): v for k, v in over.items()})
     M = p["frame.mass"] + p["rider.mass"]
     m = p["tire.mass"]
@@ -33,7 +33,8 @@ def frequencies(**over) -> List[float]:
     return sorted(float(math.sqrt(max(x, 0.0)) / (2 * math.pi)) for x in w2)
 
 
-def wheelbase_nulls(speed_kmh: float, wheelbase: float = 1.083, f_max: float = 20.0) -> List[float]:
+def wheelbase_nulls(speed_kmh: float, wheelbase: float,
+                    f_max: float = 20.0) -> list[float]:
     """Frequencies [Hz] at which the rear wheel's road is in antiphase with the front's (heave
     input cancels): f = (2n+1) v / (2 * wheelbase)."""
     v = speed_kmh / 3.6

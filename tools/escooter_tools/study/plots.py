@@ -2,25 +2,29 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
+from typing import Any
 
-import numpy as np
+import pandas as pd
 
 from . import calibration, design
+from .analysis import FitKey
+from .regression import Fit
 
 ROAD_COLOURS = {"AB": "tab:green", "BC": "tab:blue", "CD": "tab:orange", "DE": "tab:red",
                 "EF": "tab:purple"}
 
 
-def _plt():
+def _plt() -> Any:
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     return plt
 
 
-def fig5(fits, study: str, out: Path) -> str | None:
+def fig5(fits: dict[FitKey, Fit], study: str, out: Path) -> str | None:
     """Observed vs predicted ln(index), as the paper's Fig. 5, for comfort and health,
     flexible (left) and rigid (right) tyres."""
     keys = [(i, g) for i in ("comfort.index", "health.index") for g in ("flexible", "rigid")]
@@ -47,7 +51,8 @@ def fig5(fits, study: str, out: Path) -> str | None:
     return name
 
 
-def speed_curves(df, out: Path, liftoff: str = "off") -> str | None:
+def speed_curves(df: pd.DataFrame, out: Path, defaults: design.Defaults,
+                 liftoff: str = "off") -> str | None:
     """Comfort index vs speed per road at the reference tyre/suspension, both conventions,
     with the 1.5 m/s2 level and the paper's Table 12 speeds."""
     d = df[df["liftoff"] == liftoff]
@@ -56,7 +61,7 @@ def speed_curves(df, out: Path, liftoff: str = "off") -> str | None:
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.8), sharey=True, constrained_layout=True)
     for ax, group in zip(axes, ("flexible", "rigid")):
-        kw, kfs = design.REFERENCE[group]
+        kw, kfs = defaults.reference(group)
         ref = d[(d["tire.k"] == kw) & (d["suspension.k"] == kfs)]
         for (amp, road), g in ref.groupby(["amplitude", "road"]):
             g = g.sort_values("speed_kmh")
@@ -83,16 +88,17 @@ def speed_curves(df, out: Path, liftoff: str = "off") -> str | None:
     return name
 
 
-def stiffness(df, out: Path, study: str = "paper-liftoff-off", road: str = "AB") -> str | None:
-    """Comfort index vs tyre stiffness (at suspension.k 2.4e5) and vs suspension stiffness
-    (at tire.k 1.3e5), one line per speed."""
+def stiffness(df: pd.DataFrame, out: Path, defaults: design.Defaults,
+              study: str = "paper-liftoff-off", road: str = "AB") -> str | None:
+    """Comfort index vs tyre stiffness (at the default suspension.k) and vs suspension
+    stiffness (at the default tire.k), one line per speed."""
     d = df[(df["study"] == study) & (df["road"] == road)]
     if d.empty:
         return None
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), sharey=True, constrained_layout=True)
-    for ax, (x, fixed, value) in zip(axes, (("tire.k", "suspension.k", 2.4e5),
-                                            ("suspension.k", "tire.k", 1.3e5))):
+    for ax, (x, fixed, value) in zip(axes, (("tire.k", "suspension.k", defaults.suspension_k),
+                                            ("suspension.k", "tire.k", defaults.tire_k))):
         sel = d[d[fixed] == value]
         for v, g in sel.groupby("speed_kmh"):
             g = g.sort_values(x)
@@ -111,7 +117,7 @@ def stiffness(df, out: Path, study: str = "paper-liftoff-off", road: str = "AB")
     return name
 
 
-def liftoff(effect, out: Path) -> str | None:
+def liftoff(effect: pd.DataFrame | None, out: Path) -> str | None:
     """Comfort index with lift-off vs the linear tyre, per ride."""
     if effect is None or effect.empty:
         return None
@@ -138,7 +144,8 @@ def liftoff(effect, out: Path) -> str | None:
     return name
 
 
-def calibration_map(cal, out: Path, conv: str = "paper") -> str | None:
+def calibration_map(cal: pd.DataFrame | None, out: Path, defaults: design.Defaults,
+                    conv: str = "paper") -> str | None:
     """Squared log-error of the Table 12 speeds over the (I_pitch, alpha0) grid."""
     if cal is None or cal.empty:
         return None
@@ -150,7 +157,7 @@ def calibration_map(cal, out: Path, conv: str = "paper") -> str | None:
             ax.plot(g["I_pitch"], g[f"{conv}:{how}:sse"], "-o", ms=4, label=f"alpha0 {a:g} deg")
         b = calibration.best(cal, conv, how)
         ax.plot([b["I_pitch"]], [b[f"{conv}:{how}:sse"]], "k*", ms=14, label="best")
-        ax.axvline(design.I_PITCH_DEFAULT, color="grey", lw=0.8, ls=":")
+        ax.axvline(defaults.i_pitch, color="grey", lw=0.8, ls=":")
         ax.set_xlabel("body.I_pitch [kg m²]")
         ax.set_ylabel("sum of squared log errors")
         ax.set_title(f"speeds from the {'fitted model' if how == 'model' else 'raw rides'}",
@@ -165,7 +172,7 @@ def calibration_map(cal, out: Path, conv: str = "paper") -> str | None:
     return name
 
 
-def seeds(seed_df, out: Path) -> str | None:
+def seeds(seed_df: pd.DataFrame | None, out: Path, defaults: design.Defaults) -> str | None:
     """Comfort index vs speed on road AB for several road realisations (road.seed), linear
     tyre and lift-off."""
     if seed_df is None or seed_df.empty:
@@ -187,13 +194,9 @@ def seeds(seed_df, out: Path) -> str | None:
         ax.grid(True, which="both", alpha=0.3)
     axes[0][0].set_ylabel("comfort index (solid), feet.mtvv_z (dotted) [m/s²]")
     axes[0][-1].legend(fontsize=7, ncol=2)
-    fig.suptitle("Road AB, paper amplitudes, tire.k 1.3e5, suspension.k 2.4e5: road.seed 1..8",
-                 fontsize=10)
+    fig.suptitle(f"Road AB, paper amplitudes, tire.k {defaults.tire_k:.3g}, suspension.k "
+                 f"{defaults.suspension_k:.3g}: road.seed 1..8", fontsize=10)
     name = "road-seeds.png"
     fig.savefig(out / name, dpi=110)
     plt.close(fig)
     return name
-
-
-def finite(x) -> bool:
-    return x is not None and not (isinstance(x, float) and math.isnan(x)) and np.isfinite(x)

@@ -7,14 +7,16 @@ from __future__ import annotations
 import math
 import os
 import platform
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, List, Optional
+from typing import Any
 
 import numpy as np
+import pandas as pd
 
 from . import calibration, design, modes, plots
-from .regression import fmt_speed
+from .analysis import FitKey
+from .regression import Fit, fmt_speed
 
 ROADS4 = ["AB", "BC", "CD", "DE"]
 SQRT_2PI = math.sqrt(2 * math.pi)
@@ -22,28 +24,50 @@ SQRT_2PI = math.sqrt(2 * math.pi)
 
 @dataclass
 class Context:
-    df: object
-    fits: Dict
-    fits_table: object
-    table12: object
-    timings: object
-    calibration: Optional[object]
-    calibration_rigid: Optional[object]
-    seeds: Optional[object]
-    liftoff: Optional[object]
+    df: pd.DataFrame
+    fits: dict[FitKey, Fit]
+    fits_table: pd.DataFrame
+    table12: pd.DataFrame
+    timings: pd.DataFrame
+    calibration: pd.DataFrame | None
+    calibration_rigid: pd.DataFrame | None
+    seeds: pd.DataFrame | None
+    liftoff: pd.DataFrame | None
     fifth: float
     nworkers: int
     where: str
     seed: int
-    subset: Optional[int]
+    subset: int | None
     steps: int
-    fmu: Optional[Dict] = None
+    defaults: design.Defaults
+    fmu: dict[str, Any] | None = None
+    out_dir: Path = field(default=Path("."))  # where the PNGs are looked up (set by write())
 
 
-def table(headers: List[str], rows: List[List[object]]) -> str:
-    out = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
-    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
-    return "\n".join(out)
+def table(headers: list[str], rows: list[list[object]]) -> str:
+    """A Markdown table of already formatted cells (pandas + tabulate, no re-parsing)."""
+    cells = pd.DataFrame([[str(c) for c in r] for r in rows], columns=headers)
+    return str(cells.to_markdown(index=False, disable_numparse=True))
+
+
+def with_ci(value: float, lo: float, hi: float, digits: int = 3) -> str:
+    """`value [lo, hi]`: a coefficient with its 95 % confidence interval."""
+    if not math.isfinite(lo) or not math.isfinite(hi):
+        return f"{value:.{digits}f}"
+    return f"{value:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
+
+
+def speed_with_ci(v: float, lo: float, hi: float) -> str:
+    """A Table 12 model cell with the 95 % interval of the fit's prediction, inside 5..25."""
+    cell = fmt_speed(v)
+    if 5.0 <= v <= 25.0 and math.isfinite(lo) and math.isfinite(hi):
+        return f"{cell} ({lo:.1f}–{hi:.1f})"
+    return cell
+
+
+def unknowns_text(ctx: Context) -> str:
+    """The FMU's assumed values of the paper's two unknown parameters, as text."""
+    return f"{ctx.defaults.i_pitch:g} kg m² / {ctx.defaults.alpha0_deg:g}°"
 
 
 def sci(x: float) -> str:
@@ -54,20 +78,20 @@ def sci(x: float) -> str:
     return f"{float(m):g}e{int(e)}"
 
 
-def g3(x) -> str:
+def g3(x: float | None) -> str:
     return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.3g}"
 
 
-def studies_present(ctx) -> List[str]:
+def studies_present(ctx: Context) -> list[str]:
     return list(dict.fromkeys(ctx.df["study"]))
 
 
-def pick(ctx, preferred: List[str]) -> Optional[str]:
+def pick(ctx: Context, preferred: list[str]) -> str | None:
     have = studies_present(ctx)
     return next((s for s in preferred if s in have), have[0] if have else None)
 
 
-def t12(ctx, study, group, road, col):
+def t12(ctx: Context, study: str | None, group: str, road: str, col: str) -> float:
     t = ctx.table12
     m = t[(t["study"] == study) & (t["group"] == group) & (t["road"] == road)]
     return float(m[col].iloc[0]) if len(m) else math.nan
@@ -79,7 +103,7 @@ def log_err(ours: float, paper: float) -> float:
 
 # --------------------------------------------------------------------------- sections
 
-def section_run(ctx) -> str:
+def section_run(ctx: Context) -> str:
     levels = design.suspension_levels(ctx.fifth)
     tm = ctx.timings
     main = tm[tm["study"] != "calibration"]
@@ -120,8 +144,9 @@ def section_run(ctx) -> str:
         "",
         f"Every ride: road.seed = {ctx.seed} (the same phases for every road class, so the "
         "classes differ only in roughness), road.length = 1000 m, all other parameters at the "
-        "FMU defaults, including the two the paper does not give: **body.I_pitch = 17.2 kg m²** "
-        "and **fork.alpha0 = 15°** (project estimates, SPEC §1; section 4.7 calibrates them). "
+        "FMU defaults, including the two the paper does not give: **body.I_pitch = "
+        f"{ctx.defaults.i_pitch:g} kg m²** and **fork.alpha0 = {ctx.defaults.alpha0_deg:g}°** "
+        "(project estimates, docs/model.md#parameters; section 4.7 calibrates them). "
         f"Each ride is {'one fmi2DoStep' if ctx.steps == 1 else f'{ctx.steps} fmi2DoSteps'} "
         "of the whole ride through fmpy's FMU2Slave API (parameters set in the Instantiated "
         "state, setupExperiment(0, T), initialization, doStep(0, T), outputs read, fmi2Reset): "
@@ -155,19 +180,24 @@ def section_run(ctx) -> str:
     return "\n".join(text)
 
 
-def section_regression(ctx, img) -> str:
+def section_regression(ctx: Context, img: str) -> str:
     ft = ctx.fits_table
     text = ["## 2. Regression models (paper eqs. 20–26)", "",
-            "ln(index) = −A + B·ln(v) + C·ln(R) + D/k_w + E/k_fs, fitted by least squares "
-            "(numpy.linalg.lstsq) separately for the flexible tyres and the rigid tyre (where "
+            "ln(index) = −A + B·ln(v) + C·ln(R) + D/k_w + E/k_fs, fitted by ordinary least "
+            "squares (statsmodels OLS; each coefficient with its 95 % confidence interval in "
+            "brackets) separately for the flexible tyres and the rigid tyre (where "
             "k_w is constant and the D term drops out). Units: v in km/h, R = road.phi0 / 1e-6 "
             "m³ (2 … 512, the paper's Table 6), k_w and k_fs in 1e5 N/m. Comfort index = "
             "feet.a_v; health index = max(feet.awz_rms, 1.4·feet.awx_rms).", ""]
     if ft is None or ft.empty:
         return "\n".join(text + ["Too few rides to fit (subset run).", ""])
-    rows = [[r["study"], r["index"], r["group"], r["n"], f"{r['A']:.3f}", f"{r['B']:.3f}",
-             f"{r['C']:.3f}", f"{r['D']:.3f}" if r["group"] == "flexible" else "—",
-             f"{r['E']:.3f}", f"{r['adj_r2']:.3f}"] for _, r in ft.iterrows()]
+    def cell(r: pd.Series, k: str) -> str:
+        return with_ci(r[k], r[f"{k}_lo"], r[f"{k}_hi"])
+
+    rows: list[list[object]] = [
+        [r["study"], r["index"], r["group"], r["n"], cell(r, "A"), cell(r, "B"), cell(r, "C"),
+         cell(r, "D") if r["group"] == "flexible" else "—", cell(r, "E"), f"{r['adj_r2']:.3f}"]
+        for _, r in ft.iterrows()]
     rows.append(["paper", "comfort, health", "both", "375 / 125", "?", "?", "≈ 0.5", "?", "?",
                  "> 0.94"])
     text += [table(["study", "index", "tyres", "n", "A", "B", "C", "D", "E", "adj. R²"], rows), ""]
@@ -213,16 +243,20 @@ def section_regression(ctx, img) -> str:
     return "\n".join(text)
 
 
-def ctx_out(ctx) -> Path:
-    return ctx._out  # set by write()
+def ctx_out(ctx: Context) -> Path:
+    return ctx.out_dir
 
 
-def section_table12(ctx, img) -> str:
+def section_table12(ctx: Context, img: str) -> str:
     text = ["## 3. Speed at a comfort index of 1.5 m/s² (paper Table 12)", "",
             "*model*: eq. 20 solved for v with the fitted coefficients, at the reference tyre "
-            "and suspension — the FMU defaults, **tire.k = 1.3e5 N/m (the paper's pneumatic tyre "
-            "at 60 psi) and suspension.k = 2.4e5 N/m (the middle commercial spring)**, and "
-            "tire.k = 1e6 N/m with the same spring for the rigid tyre. *raw*: the simulated "
+            f"and suspension — the FMU defaults, **tire.k = {sci(ctx.defaults.tire_k)} N/m (the "
+            "paper's pneumatic tyre at 60 psi) and suspension.k = "
+            f"{sci(ctx.defaults.suspension_k)} N/m (the middle commercial spring)**, and "
+            f"tire.k = {sci(design.RIGID_TYRE)} N/m with the same spring for the rigid tyre; in "
+            "brackets the 95 % interval of that speed from the fit's prediction (the speeds at "
+            "which the upper and lower confidence bound of the mean ln(index) reach "
+            "ln 1.5). *raw*: the simulated "
             "rides at that tyre and suspension, the lowest speed at which the comfort index "
             "reaches 1.5 m/s², interpolating ln(index) linearly in ln(v) between the design "
             "speeds. '< 5' / '> 25': outside the simulated speeds (the model's extrapolated "
@@ -239,7 +273,9 @@ def section_table12(ctx, img) -> str:
             p = calibration.PAPER_TABLE12[group].get(road, "—")
             row = [road, "< 5" if p is None else ("—" if p == "—" else f"{p:g}")]
             for s in order:
-                row += [fmt_speed(t12(ctx, s, group, road, "model")),
+                row += [speed_with_ci(t12(ctx, s, group, road, "model"),
+                                      t12(ctx, s, group, road, "model_lo"),
+                                      t12(ctx, s, group, road, "model_hi")),
                         fmt_speed(t12(ctx, s, group, road, "raw"))]
             rows.append(row)
         text += [f"**{group.capitalize()} tyre** [km/h]", "", table(headers, rows), ""]
@@ -250,7 +286,7 @@ def section_table12(ctx, img) -> str:
     return "\n".join(text)
 
 
-def closeness(ctx, study, group, col) -> Optional[float]:
+def closeness(ctx: Context, study: str, group: str, col: str) -> float | None:
     errs = []
     for road, p in calibration.PAPER_TABLE12[group].items():
         if p is None:
@@ -259,7 +295,7 @@ def closeness(ctx, study, group, col) -> Optional[float]:
     return max(errs) if errs else None
 
 
-def section_amplitude(ctx) -> List[str]:
+def section_amplitude(ctx: Context) -> list[str]:
     text = ["### 4.1 Road amplitude convention", "",
             f"ISO 8608 amplitudes A_i = √(2·Φ(Ω_i)·ΔΩ) are √(2π) = {SQRT_2PI:.4f} times the "
             "paper's eq. 18 as printed, A_i = √(Φ(Ω_i)·ΔΩ/π): the paper's roads of a given class "
@@ -302,17 +338,17 @@ def section_amplitude(ctx) -> List[str]:
     return text + [""]
 
 
-def flex_B(ctx) -> float:
+def flex_B(ctx: Context) -> float:
     ft = ctx.fits_table
     m = ft[(ft["study"] == "paper-liftoff-off") & (ft["group"] == "flexible")
            & (ft["index"] == "comfort.index")]
     return float(m["B"].iloc[0]) if len(m) else 2.5
 
 
-def section_speed(ctx) -> List[str]:
+def section_speed(ctx: Context) -> list[str]:
     df = ctx.df
     study = pick(ctx, ["paper-liftoff-off", "iso-liftoff-off"])
-    kw, kfs = design.REFERENCE["flexible"]
+    kw, kfs = ctx.defaults.reference("flexible")
     ref = df[(df["study"] == study) & (df["road"] == "AB") & (df["tire.k"] == kw)
              & (df["suspension.k"] == kfs)].sort_values("speed_kmh")
     text = ["### 4.2 Speed dependence is not a power law", ""]
@@ -320,15 +356,16 @@ def section_speed(ctx) -> List[str]:
         vals = ", ".join(f"{v:g} km/h {c:.3f}" for v, c in zip(ref["speed_kmh"], ref["comfort.index"]))
         dips = [v for i, v in enumerate(ref["speed_kmh"].to_numpy()[1:-1], 1)
                 if ref["comfort.index"].iloc[i] < ref["comfort.index"].iloc[i - 1]]
-        f = modes.frequencies()
+        f = modes.frequencies(ctx.defaults.parameters)
         text += [f"Road AB, reference flexible tyre ({study}): comfort index {vals} m/s²."]
         if dips:
             v = dips[0]
-            nulls = modes.wheelbase_nulls(v, f_max=12)
+            nulls = modes.wheelbase_nulls(
+                v, float(ctx.defaults.parameters["geometry.wheelbase"]), f_max=12)
             null, mode = min(((n, m) for n in nulls for m in f[:2]), key=lambda p: abs(p[0] - p[1]))
             text += ["", f"The index falls between {v - 5:g} and {v:g} km/h. The model's body "
                      f"modes are at {f[0]:.2f} and {f[1]:.2f} Hz (front wheel {f[2]:.0f} Hz; "
-                     "undamped, SPEC §1 equations at the defaults), inside the flat part of Wk "
+                     "undamped, docs/model.md#mechanics equations at the defaults), inside the flat part of Wk "
                      f"(4–12.5 Hz). At {v:g} km/h the rear wheel meets the front wheel's road in "
                      "antiphase at " + ", ".join(f"{x:.2f}" for x in nulls) + " Hz (f = "
                      "(2n+1)·v / 2·wheelbase), where the heave input cancels; the null at "
@@ -340,7 +377,7 @@ def section_speed(ctx) -> List[str]:
     return text + [""]
 
 
-def section_stiffness(ctx, img) -> List[str]:
+def section_stiffness(ctx: Context, img: str) -> list[str]:
     ft = ctx.fits_table
     study = pick(ctx, ["paper-liftoff-off", "iso-liftoff-off", "paper-liftoff-on"])
     fl = [t12(ctx, study, "flexible", r, "raw") for r in ROADS4]
@@ -362,19 +399,21 @@ def section_stiffness(ctx, img) -> List[str]:
                     "conclusion that stiffer wheels and suspension worsen comfort."
                     if D > 0 else "comfort worsens with a stiffer tyre on average, as in the paper.")]
     df = ctx.df
-    d = df[(df["study"] == study) & (df["road"] == "AB") & (df["suspension.k"] == 2.4e5)]
+    kw_ref, kfs_ref = ctx.defaults.reference("flexible")
+    d = df[(df["study"] == study) & (df["road"] == "AB") & (df["suspension.k"] == kfs_ref)]
     if len(d):
         piv = d.pivot_table(index="speed_kmh", columns="tire.k", values="comfort.index")
         rows = [[f"{v:g}"] + [f"{x:.3f}" for x in piv.loc[v]] for v in piv.index]
-        text += ["", f"Comfort index [m/s²] on road AB at suspension.k = 2.4e5 N/m ({study}):", "",
+        text += ["", f"Comfort index [m/s²] on road AB at suspension.k = {sci(kfs_ref)} N/m ({study}):", "",
                  table(["speed [km/h]"] + [f"tire.k {sci(k)}" for k in piv.columns], rows), ""]
         nonmono = sum(not (np.all(np.diff(row) > 0) or np.all(np.diff(row) < 0))
                       for row in piv.to_numpy())
         text += [f"At {nonmono} of the {len(piv)} speeds the index is not monotonic in tire.k."]
-    freqs = [(k, modes.frequencies(tire_k=k)) for k in design.FLEXIBLE_TYRES + [design.RIGID_TYRE]]
+    freqs = [(k, modes.frequencies(ctx.defaults.parameters, tire_k=k))
+             for k in design.FLEXIBLE_TYRES + [design.RIGID_TYRE]]
     text += ["", "In the model the rear wheel is pinned to the frame, so at the rear the tyre is "
-             "the body's only spring and tire.k sets the body modes (undamped, SPEC §1 equations, "
-             "suspension.k 2.4e5): " + "; ".join(f"tire.k {sci(k)}: {f[0]:.1f} and {f[1]:.1f} Hz"
+             "the body's only spring and tire.k sets the body modes (undamped, "
+             f"docs/model.md#mechanics equations, suspension.k {sci(kfs_ref)}): " + "; ".join(f"tire.k {sci(k)}: {f[0]:.1f} and {f[1]:.1f} Hz"
                                                  for k, f in freqs)
              + ". Wk is flat (within ~10 %) from 4 to 12.5 Hz and falls above; which mode sits "
              "in that band, and how it lines up with the wheelbase filtering of section 4.2, "
@@ -389,7 +428,7 @@ def section_stiffness(ctx, img) -> List[str]:
     return text + [""]
 
 
-def section_suspension(ctx) -> List[str]:
+def section_suspension(ctx: Context) -> list[str]:
     ft = ctx.fits_table
     study = pick(ctx, ["paper-liftoff-off", "iso-liftoff-off"])
     m = ft[(ft["study"] == study) & (ft["index"] == "comfort.index")]
@@ -400,14 +439,15 @@ def section_suspension(ctx) -> List[str]:
             + ". A negative E means a stiffer suspension raises the index, the direction the "
             "paper reports."]
     df = ctx.df
-    d = df[(df["study"] == study) & (df["road"] == "AB") & (df["tire.k"] == 1.3e5)]
+    kw_ref, _ = ctx.defaults.reference("flexible")
+    d = df[(df["study"] == study) & (df["road"] == "AB") & (df["tire.k"] == kw_ref)]
     if len(d):
         piv = d.pivot_table(index="speed_kmh", columns="suspension.k", values="comfort.index")
         rows = [[f"{v:g}"] + [f"{x:.3f}" for x in piv.loc[v]] for v in piv.index]
         nonmono = sum(not (np.all(np.diff(row) > 0) or np.all(np.diff(row) < 0))
                       for row in piv.to_numpy())
         spread = (piv.max(axis=1) / piv.min(axis=1) - 1).to_numpy()
-        text += ["", f"Comfort index [m/s²] on road AB at tire.k = 1.3e5 N/m ({study}):", "",
+        text += ["", f"Comfort index [m/s²] on road AB at tire.k = {sci(kw_ref)} N/m ({study}):", "",
                  table(["speed [km/h]"] + [f"suspension.k {sci(k)}" for k in piv.columns], rows),
                  "", f"Across the five springs the index changes by {100 * spread.min():.0f}–"
                  f"{100 * spread.max():.0f} % at a given speed, and at {nonmono} of the "
@@ -416,7 +456,7 @@ def section_suspension(ctx) -> List[str]:
     return text + [""]
 
 
-def section_liftoff(ctx, img) -> List[str]:
+def section_liftoff(ctx: Context, img: str) -> list[str]:
     e = ctx.liftoff
     text = ["### 4.5 Tyre lift-off", "",
             "The FMU's default tyre pushes but never pulls (contact force max(0, F_c), tire.liftoff "
@@ -454,7 +494,7 @@ def section_liftoff(ctx, img) -> List[str]:
     return text + [""]
 
 
-def section_seeds(ctx, img) -> List[str]:
+def section_seeds(ctx: Context, img: str) -> list[str]:
     s = ctx.seeds
     text = ["### 4.6 One road realisation per class", ""]
     if s is None or s.empty:
@@ -488,13 +528,15 @@ def section_seeds(ctx, img) -> List[str]:
     return text + [""]
 
 
-def section_calibration(ctx, img) -> List[str]:
+def section_calibration(ctx: Context, img: str) -> list[str]:
     cal = ctx.calibration
     text = ["### 4.7 The two unknown parameters: calibration against Table 12", "",
             "The paper does not give the pitch inertia of frame + rider about their centre of "
-            "gravity nor the steering column angle; we assumed body.I_pitch = 17.2 kg m² (rider "
+            "gravity nor the steering column angle; we assumed body.I_pitch = "
+            f"{ctx.defaults.i_pitch:g} kg m² (rider "
             "12 kg m² about their own centre of gravity, frame as a 1.083 x 1.194 m plate, both "
-            "moved to the common centre of gravity) and fork.alpha0 = 15°."]
+            "moved to the common centre of gravity) and fork.alpha0 = "
+            f"{ctx.defaults.alpha0_deg:g}°."]
     if cal is None or cal.empty:
         return text + ["", "(Calibration not run: `--calibrate yes`, or the full design.)", ""]
     ipv = sorted(cal["I_pitch"].unique())
@@ -508,7 +550,7 @@ def section_calibration(ctx, img) -> List[str]:
              "(*raw*). iso amplitudes are evaluated from the same rides scaled by √(2π) (exact "
              "for the linear tyre)."]
     rows = []
-    d = calibration.at(cal, design.I_PITCH_DEFAULT, design.ALPHA0_DEFAULT_DEG)
+    d = calibration.at(cal, *ctx.defaults.unknowns)
     for conv in ("paper", "iso"):
         for how in ("model", "raw"):
             b = calibration.best(cal, conv, how)
@@ -540,13 +582,14 @@ def section_calibration(ctx, img) -> List[str]:
             rr.append([f"{r['I_pitch']:g}", f"{r['alpha0_deg']:g}"]
                       + [fmt_speed(r[f"paper:model:{x}"]) for x in ROADS4]
                       + [fmt_speed(r[f"paper:raw:{x}"]) for x in ROADS4])
-        text += ["", "The rigid tyre (tire.k 1e6, suspension.k 2.4e5) at the assumed and best "
+        text += ["", f"The rigid tyre (tire.k {sci(design.RIGID_TYRE)}, suspension.k "
+                 f"{sci(ctx.defaults.suspension_k)}) at the assumed and best "
                  "points, paper amplitudes, linear tyre [km/h]:", "",
                  table(["I_pitch", "alpha0 [°]"] + [f"{x} model" for x in ROADS4]
                        + [f"{x} raw" for x in ROADS4],
                        rr + [["**paper**", "", "18", "11", "6", "< 5", "18", "11", "6", "< 5"]]),
                  ""]
-    def rms(r, conv="paper", how="model"):
+    def rms(r: pd.Series, conv: str = "paper", how: str = "model") -> float:
         return 100 * (math.exp(math.sqrt(r[f"{conv}:{how}:sse"] / 4)) - 1)
 
     paper = [calibration.PAPER_TABLE12["flexible"][x] for x in ROADS4]
@@ -563,8 +606,8 @@ def section_calibration(ctx, img) -> List[str]:
     else:
         valley = "no grid point comes within 2 %"
     text += ["", f"**Verdict.** With paper amplitudes the flexible-tyre speeds of Table 12 (from "
-             f"the fitted model) are matched to {rms(d):.1f} % r.m.s. at the assumed 17.2 kg m² "
-             f"/ 15° and to {rms(bm):.1f} % at the grid's best point, I_pitch = "
+             f"the fitted model) are matched to {rms(d):.1f} % r.m.s. at the assumed "
+             f"{unknowns_text(ctx)} and to {rms(bm):.1f} % at the grid's best point, I_pitch = "
              f"{bm['I_pitch']:g} kg m² / alpha0 = {bm['alpha0_deg']:g}°; {valley}, and alpha0 "
              f"moves the objective by at most {alpha_span:.3f}. So the row does not identify the "
              "two unknowns. It cannot: the paper's four speeds lie on one power law, v ∝ "
@@ -602,10 +645,10 @@ def section_calibration(ctx, img) -> List[str]:
     return text + [""]
 
 
-def section_other() -> List[str]:
+def section_other() -> list[str]:
     return ["### 4.8 Other modelling differences", "",
             "- The paper's longitudinal DOF (its eq. 9) has no longitudinal stiffness and is left "
-            "out (SPEC §1); the horizontal fork force is an output only.",
+            "out (docs/model.md#mechanics); the horizontal fork force is an output only.",
             "- Small angles about static equilibrium; the paper's Simscape model is a full "
             "multibody model with a translational joint between the wheels.",
             "- The ISO 2631-1 health guidance is for seated people; like the paper, it is "
@@ -614,7 +657,7 @@ def section_other() -> List[str]:
             "reached.", ""]
 
 
-def summary(ctx) -> List[str]:
+def summary(ctx: Context) -> list[str]:
     out = ["## Summary", ""]
     tm = ctx.timings
     main = tm[tm["study"] != "calibration"]
@@ -659,10 +702,10 @@ def summary(ctx) -> List[str]:
     if ctx.calibration is not None and len(ctx.calibration):
         b = calibration.best(ctx.calibration, "paper", "model")
         rms = 100 * (math.exp(math.sqrt(b["paper:model:sse"] / 4)) - 1)
-        d = calibration.at(ctx.calibration, design.I_PITCH_DEFAULT, design.ALPHA0_DEFAULT_DEG)
+        d = calibration.at(ctx.calibration, *ctx.defaults.unknowns)
         rms_d = (100 * (math.exp(math.sqrt(d["paper:model:sse"] / 4)) - 1)) if d is not None else math.nan
         out.append(f"- Calibration of body.I_pitch / fork.alpha0 against the flexible row: "
-                   f"{rms_d:.1f} % r.m.s. at the assumed 17.2 kg m² / 15°, {rms:.1f} % at the best "
+                   f"{rms_d:.1f} % r.m.s. at the assumed {unknowns_text(ctx)}, {rms:.1f} % at the best "
                    f"grid point {b['I_pitch']:g} kg m² / {b['alpha0_deg']:g}°; the unknowns are not "
                    "identified and the rigid row stays unreproduced (section 4.7), so the "
                    "defaults are kept.")
@@ -670,15 +713,15 @@ def summary(ctx) -> List[str]:
 
 
 def write(ctx: Context, out: Path, img_prefix: str = "", name: str = "report.md",
-          plots_dir: Optional[Path] = None, plots: bool = True) -> Path:
+          plots_dir: Path | None = None, plots: bool = True) -> Path:
     """Write the report to out/name; PNGs are made in out (plots=True) and referenced as
     img_prefix + file name. With plots=False the PNGs are looked up in `plots_dir` (default:
     out / img_prefix)."""
     out.mkdir(parents=True, exist_ok=True)
-    ctx._out = plots_dir or (out / img_prefix if img_prefix else out)
+    ctx.out_dir = plots_dir or (out / img_prefix if img_prefix else out)
     if plots:
         make_plots(ctx, out)
-        ctx._out = out
+        ctx.out_dir = out
     parts = ["# The paper's study, reproduced on the escooter FMU", "",
              "Cano-Moreno et al., *E-scooter vibration impact on driver comfort and health*, "
              "J. Vib. Eng. Technol. 9 (2021): 500 rides through an external FMI master (fmpy "
@@ -706,14 +749,14 @@ def write(ctx: Context, out: Path, img_prefix: str = "", name: str = "report.md"
     return path
 
 
-def make_plots(ctx, out: Path) -> None:
+def make_plots(ctx: Context, out: Path) -> None:
     for study in studies_present(ctx):
         plots.fig5(ctx.fits, study, out)
     for lo in ("off", "on"):
-        plots.speed_curves(ctx.df, out, lo)
+        plots.speed_curves(ctx.df, out, ctx.defaults, lo)
     study = pick(ctx, ["paper-liftoff-off", "iso-liftoff-off", "paper-liftoff-on"])
     if study:
-        plots.stiffness(ctx.df, out, study)
+        plots.stiffness(ctx.df, out, ctx.defaults, study)
     plots.liftoff(ctx.liftoff, out)
-    plots.calibration_map(ctx.calibration, out, "paper")
-    plots.seeds(ctx.seeds, out)
+    plots.calibration_map(ctx.calibration, out, ctx.defaults, "paper")
+    plots.seeds(ctx.seeds, out, ctx.defaults)

@@ -70,7 +70,7 @@ class FmuPlugin(WorkerPlugin):  # type: ignore[misc]
             for inst in self.instances.values():
                 try:
                     inst.free()
-                except Exception:  # noqa: BLE001 - the worker is closing anyway
+                except Exception:
                     pass
             self.instances.clear()
         if self.tmp is not None:
@@ -95,7 +95,7 @@ class FmuPlugin(WorkerPlugin):  # type: ignore[misc]
         if inst is not None:
             try:
                 inst.free()
-            except Exception:  # noqa: BLE001 - the instance is being discarded anyway
+            except Exception:
                 pass
 
 
@@ -123,7 +123,7 @@ def ride_on_worker(plugin_name: str, params: dict[str, Value], stop_time: float,
         t_step = time.perf_counter()
         out: Row = dict(inst.get_values(readable(inst.model)))
         inst.reset()
-    except Exception as exc:  # noqa: BLE001 - reported per ride, the instance is rebuilt
+    except Exception as exc:
         plugin.drop()
         return {"error": f"{type(exc).__name__}: {exc}",
                 "ride_seconds": time.perf_counter() - t0, "worker": worker}
