@@ -11,9 +11,10 @@ import csv
 import json
 import math
 import subprocess
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from fmpy import simulate_fmu
@@ -118,7 +119,7 @@ class LowLevelMaster:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
-    def set(self, values: dict[str, object]) -> None:
+    def set(self, values: Mapping[str, Any]) -> None:
         self.instance.set(values)
 
     def get(self, names: Sequence[str]) -> list[float]:
@@ -262,7 +263,7 @@ class EcosMaster:
     def ident(self, name: str) -> str:
         return f"{self.instance}::{name}"
 
-    def set(self, values: dict[str, object]) -> None:
+    def set(self, values: Mapping[str, Any]) -> None:
         for name, value in values.items():
             kind = self.types[name]
             cast = float if kind == "Real" else bool if kind == "Boolean" else int
@@ -312,9 +313,10 @@ def fmi_master_binary() -> Path:
 
 def write_inputs_csv(path: Path, scenario: Scenario) -> None:
     signals = input_signals(scenario)
+    assert signals is not None, f"{scenario.name} has no inputs"
     with open(path, "w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(signals.dtype.names)
+        writer.writerow(signals.dtype.names or ())
         writer.writerows([[repr(float(x)) for x in row] for row in signals])
 
 
@@ -369,7 +371,7 @@ def relative_differences(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 def max_rel_disagreement(a: Result, b: Result, names: Sequence[str]) -> tuple:
     """(worst relative difference, variable, time) over the common communication points."""
     ia, ib = on_common_times(a, b)
-    worst = (0.0, None, None)
+    worst: tuple[float, str | None, float | None] = (0.0, None, None)
     for name in names:
         rel = relative_differences(a[name][ia], b[name][ib])
         k = int(np.argmax(rel)) if rel.size else 0

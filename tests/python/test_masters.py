@@ -160,6 +160,7 @@ def test_tiny_extra_step_at_the_end(fmu, outputs):
 @pytest.mark.parametrize("master", ["fmu2slave", "ecospy"])
 def test_reset_then_run_again_is_identical(fmu, outputs, master):
     """fmi2Reset after fmi2Terminate, then the same coupled ride again: bit for bit."""
+    opened: EcosMaster | LowLevelMaster
     if master == "ecospy":
         opened = EcosMaster(fmu, masters.EXTERNAL_INPUTS.step)
     else:

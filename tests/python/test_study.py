@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 from scipy import stats
 
-from escooter_tools.study import cli as study
+from escooter_tools.study import cli as study_cli
 from escooter_tools.study import design, regression
 from escooter_tools.study.runner import Runner
 
@@ -37,7 +37,7 @@ def cluster():
 @pytest.fixture(scope="module")
 def subset(cluster, fmu, tmp_path_factory):
     out = tmp_path_factory.mktemp("study")
-    rc = study.main(["--scheduler", cluster.scheduler_address, "--subset", "8",
+    rc = study_cli.main(["--scheduler", cluster.scheduler_address, "--subset", "8",
                      "--amplitude", "paper", "--liftoff", "off", "--seed", "3", "--out", str(out),
                      "--fmu", str(fmu), "--no-progress", "--no-docs"])
     assert rc == 0

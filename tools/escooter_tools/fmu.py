@@ -130,7 +130,7 @@ class Instance:
             if items:
                 setter, cast = setters[kind]
                 setter(self.model.vrs(n for _, n in items),
-                       [cast(values[n]) for _, n in items])  # type: ignore[operator]
+                       [cast(values[n]) for _, n in items])
 
     def get_values(self, names: Sequence[str]) -> dict[str, Value]:
         """name -> value with its FMI type (float, int or bool)."""

@@ -25,17 +25,20 @@ import tempfile
 
 import matplotlib
 import numpy as np
+from numpy.typing import NDArray
 
 matplotlib.use("Agg")  # headless: only files are written
 import matplotlib.pyplot as plt
 
-# ISO 8608 class boundaries, phi0 in m^3 at Omega0 = 1 rad/m (SPEC section 2).
+# ISO 8608 class boundaries, phi0 in m^3 at Omega0 = 1 rad/m (docs/model.md#road).
+Array = NDArray[np.float64]
+
 ISO_CLASS_BOUNDARIES = [("AB", 2e-6), ("BC", 8e-6), ("CD", 32e-6), ("DE", 128e-6), ("EF", 512e-6)]
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run_road_profile(road_args, binary):
+def run_road_profile(road_args: list[str], binary: str | None) -> str:
     """Runs road_profile with road_args into a temporary CSV and returns its path."""
     fd, path = tempfile.mkstemp(suffix=".csv", prefix="road_")
     os.close(fd)
@@ -52,7 +55,7 @@ def run_road_profile(road_args, binary):
     return path
 
 
-def read_profile(path, speed):
+def read_profile(path: str, speed: float | None) -> tuple[Array, Array]:
     """Returns (distance [m], height [m]) from a road_profile CSV."""
     try:
         data = np.genfromtxt(path, delimiter=",", names=True)
@@ -66,7 +69,8 @@ def read_profile(path, speed):
         s = first
     elif names[0] == "time":
         if speed is None:
-            sys.exit("plot_road: a time,road_height CSV needs --speed <m/s> (distance = time*speed)")
+            sys.exit("plot_road: a time,road_height CSV needs --speed <m/s> "
+                     "(distance = time*speed)")
         s = first * speed
     else:
         sys.exit(f"plot_road: {path}: first column must be `distance` or `time`, not `{names[0]}`")
@@ -76,7 +80,7 @@ def read_profile(path, speed):
     return s, height
 
 
-def psd_periodogram(z, ds):
+def psd_periodogram(z: Array, ds: float) -> tuple[Array, Array]:
     """One-sided periodogram in angular frequency: sum(P)*dOmega = mean((z - mean)^2)."""
     m = len(z)
     x = np.fft.rfft(z - z.mean())
@@ -85,10 +89,10 @@ def psd_periodogram(z, ds):
     if m % 2 == 0:
         p[-1] /= 2.0  # the Nyquist bin has no mirror image
     omega = 2.0 * np.pi * np.fft.rfftfreq(m, ds)
-    return omega[1:], p[1:]
+    return np.asarray(omega[1:], dtype=float), np.asarray(p[1:], dtype=float)
 
 
-def psd_welch(z, ds, segment):
+def psd_welch(z: Array, ds: float, segment: int) -> tuple[Array, Array]:
     """Welch estimate (Hann window, 50 % overlap), normalised like psd_periodogram."""
     n = min(segment, len(z))
     w = np.hanning(n)
@@ -103,10 +107,10 @@ def psd_welch(z, ds, segment):
     if n % 2 == 0:
         p[-1] /= 2.0
     omega = 2.0 * np.pi * np.fft.rfftfreq(n, ds)
-    return omega[1:], p[1:]
+    return np.asarray(omega[1:], dtype=float), np.asarray(p[1:], dtype=float)
 
 
-def main():
+def main() -> None:
     ap = argparse.ArgumentParser(
         description=__doc__.split("\n\n")[0],
         epilog="Everything after --run is passed to road_profile (see road_profile --help); "

@@ -1,4 +1,4 @@
-"""End-to-end benchmarks of the escooter FMU (issue #8, point 2), measured side by side in one
+"""End-to-end benchmarks of the escooter FMU, measured side by side in one
 run and written as a Markdown table to out/bench-e2e.md (and printed).
 
   a. the full model with the ISO 2631-1 evaluation, simulated seconds per wall second on one
@@ -9,7 +9,7 @@ run and written as a Markdown table to out/bench-e2e.md (and printed).
   b. the same ride with 1 ms communication steps (180,000 x doStep + getReal of 3 outputs)
      against the same loop on a trivial FMU that does nothing (bench/null-fmu, packed here
      into target/fmu/null.fmu). Added cost (t_ours - t_null)/t_null, target <= 20 %.
-  c. the same ride the way a Python user would write it (tools/bench_lib/python_ride.py:
+  c. the same ride the way a Python user would write it (escooter_tools.bench.python_ride:
      solve_ivp RK45 rtol 1e-6, bilinear Wk/Wd + lfilter at 1 kHz) on the FMU's own road,
      against the FMU (one doStep, linear tyres: the same equations). Target >= 100x faster.
   d. the 500-ride study end to end, if tools/study exists ("pending" otherwise).
@@ -32,22 +32,26 @@ import sys
 import tempfile
 import time
 import zipfile
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
+from ..fmu import Model
+from ..paths import FMU, OUT, ROOT
+from . import python_ride, rides
+from .python_ride import Harmonics
+from .rides import READ, SPEED, comm_loop_ride, one_step_ride
 
-SPEED = 20 / 3.6          # m/s
+Row = tuple[str, str, str, str, str]  # part, benchmark, result, target, met
+
 TARGET_RT = 20_000        # a: simulated seconds per wall second
 TARGET_ADDED = 0.20       # b: added cost over the null FMU
 TARGET_PYTHON = 100       # c: speed-up over the Python reference
-READ = ["feet.a_z", "comfort.index", "distance"]  # b: outputs read at every communication point
 STUDY_ARGS = ["--amplitude", "iso", "--liftoff", "on", "--calibrate", "no", "--no-docs",
               "--no-progress", "--out", "out/bench-e2e-study"]
 
 
-def parse_args(argv):
+def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--repeat", type=int, default=3,
@@ -60,8 +64,8 @@ def parse_args(argv):
     p.add_argument("--study-args", default=shlex.join(STUDY_ARGS),
                    help="arguments of tools/study for d (default: the 500 rides of one study, "
                         "no calibration, no docs/ copy: %(default)s)")
-    p.add_argument("--fmu", type=Path, default=ROOT / "target" / "fmu" / "escooter.fmu")
-    p.add_argument("--out", type=Path, default=ROOT / "out" / "bench-e2e.md")
+    p.add_argument("--fmu", type=Path, default=FMU)
+    p.add_argument("--out", type=Path, default=OUT / "bench-e2e.md")
     args = p.parse_args(argv)
     if args.repeat < 1 or args.distance <= 0:
         p.error("--repeat must be >= 1 and --distance > 0")
@@ -74,12 +78,12 @@ def parse_args(argv):
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 
-def plain_env() -> dict:
+def plain_env() -> dict[str, str]:
     """The environment without tools/bench-e2e's one-thread settings."""
     return {k: v for k, v in os.environ.items() if k not in THREAD_VARS}
 
 
-def machine() -> dict:
+def machine() -> dict[str, Any]:
     load = os.getloadavg()  # first: the load before this script adds its own
     model = "unknown"
     try:
@@ -134,74 +138,16 @@ def build_profile_ride(build: bool) -> Path | None:
 
 # --------------------------------------------------------------------------- FMU rides
 
-class Fmu:
-    """An extracted FMU and its value references."""
-
-    def __init__(self, path: Path, tmp: Path):
-        from fmpy import extract, read_model_description
-        self.md = read_model_description(str(path))
-        self.dir = extract(str(path), unzipdir=str(tmp / path.stem))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.id = self.md.coSimulation.modelIdentifier
-
-    def vr(self, name):
-        return self.vars[name].valueReference
-
-    def instantiate(self, reals=None, bools=None, stop=None):
-        from fmpy.fmi2 import FMU2Slave
-        s = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=self.id,
-                      instanceName=f"bench-{self.id}")
-        s.instantiate(loggingOn=False)
-        for name, v in (reals or {}).items():
-            s.setReal([self.vr(name)], [v])
-        for name, v in (bools or {}).items():
-            s.setBoolean([self.vr(name)], [v])
-        s.setupExperiment(startTime=0.0, stopTime=stop)
-        s.enterInitializationMode()
-        s.exitInitializationMode()
-        return s
-
-
-def one_step_ride(fmu: Fmu, duration: float, liftoff: bool = True):
-    """A whole ride in one doStep, instantiate to freeInstance: (wall s, doStep s, results)."""
-    names = ["comfort.index", "feet.awz_rms", "feet.awx_rms", "distance"]
-    t0 = time.perf_counter()
-    s = fmu.instantiate(reals={"speed": SPEED}, bools={"tire.liftoff": liftoff}, stop=duration)
-    t1 = time.perf_counter()
-    s.doStep(0.0, duration)
-    t2 = time.perf_counter()
-    values = dict(zip(names, s.getReal([fmu.vr(n) for n in names])))
-    s.terminate()
-    s.freeInstance()
-    t3 = time.perf_counter()
-    return t3 - t0, t2 - t1, values
-
-
-def comm_loop_ride(fmu: Fmu, vrs, steps: int, h: float, reals=None):
-    """The same master loop for both FMUs: doStep(h) + getReal(vrs) at every point, timed from
-    instantiate to freeInstance."""
-    t0 = time.perf_counter()
-    s = fmu.instantiate(reals=reals, stop=steps * h)
-    do, get = s.doStep, s.getReal
-    for i in range(steps):
-        do(i * h, h)
-        get(vrs)
-    s.terminate()
-    s.freeInstance()
-    return time.perf_counter() - t0
-
-
-def fmu_road_harmonics(fmu: Fmu, nodes: int = 16000):
+def fmu_road_harmonics(fmu: Model, nodes: int = 16000) -> Harmonics:
     """(omega, amplitude, phase) of the FMU's built-in road, recovered exactly from `nodes`
     samples of road.front over one road period (FFT; the harmonics are i*2*pi/length with
     i <= omega_max/dOmega < nodes/2, so nothing aliases)."""
     import numpy as np
-    length = fmu.vars["road.length"].start
-    length = float(length) if length is not None else 1000.0
+    length = fmu.real_start("road.length")
     h = 0.01
     speed = length / nodes / h  # one node per 10 ms (internal grid aligned)
-    s = fmu.instantiate(reals={"speed": speed}, stop=nodes * h)
-    vr = [fmu.vr("road.front"), fmu.vr("distance")]
+    s = rides.start(fmu, nodes * h, {"speed": speed}).slave
+    vr = fmu.vrs(["road.front", "distance"])
     z = np.empty(nodes)
     for k in range(nodes):
         z[k], dist = s.getReal(vr)
@@ -212,14 +158,15 @@ def fmu_road_harmonics(fmu: Fmu, nodes: int = 16000):
     s.freeInstance()
     coef = 2j * np.fft.fft(z) / nodes  # A_i exp(j phi_i) at bin i
     d_omega = 2 * np.pi / length
-    omin, omax = float(fmu.vars["road.omega_min"].start), float(fmu.vars["road.omega_max"].start)
+    omin, omax = fmu.real_start("road.omega_min"), fmu.real_start("road.omega_max")
     i = np.arange(int(np.ceil(omin / d_omega - 1e-6)), int(np.floor(omax / d_omega + 1e-6)) + 1)
-    return i * d_omega, np.abs(coef[i]), np.mod(np.angle(coef[i]), 2 * np.pi)
+    return (np.asarray(i * d_omega, dtype=float), np.asarray(np.abs(coef[i]), dtype=float),
+            np.asarray(np.mod(np.angle(coef[i]), 2 * np.pi), dtype=float))
 
 
 # --------------------------------------------------------------------------- helpers
 
-def profile_ride(exe: Path, seconds: float = 1000.0):
+def profile_ride(exe: Path, seconds: float = 1000.0) -> tuple[float, float]:
     """(wall s, real-time factor) printed by profile_ride: 'N s simulated in T s: Rx real time'."""
     out = subprocess.run([str(exe), f"{seconds:g}"], capture_output=True, text=True,
                          check=True).stdout
@@ -242,14 +189,14 @@ def yes(ok: bool) -> str:
     return "**yes**" if ok else "**no**"
 
 
-def summary(name: str, times) -> str:
+def summary(name: str, times: Sequence[float]) -> str:
     return (f"  {name}: best {fmt_s(min(times))}, median {fmt_s(statistics.median(times))} "
             f"({len(times)} runs)")
 
 
 # --------------------------------------------------------------------------- parts
 
-def part_a(fmu: Fmu, exe: Path | None, duration: float, repeat: int):
+def part_a(fmu: Model, exe: Path | None, duration: float, repeat: int) -> list[Row]:
     print("a. full model + ISO 2631-1, one doStep (and Rust profile_ride 1000)", flush=True)
     walls, steps, rust = [], [], []
     for _ in range(max(5, repeat)):
@@ -283,21 +230,24 @@ def part_a(fmu: Fmu, exe: Path | None, duration: float, repeat: int):
     return rows
 
 
-def part_b(fmu: Fmu, null: Fmu, duration: float, repeat: int):
+def part_b(fmu: Model, null: Model, duration: float, repeat: int) -> list[Row]:
     h = 1e-3
     steps = int(round(duration / h))
     print(f"b. {steps} x (doStep {h:g} s + getReal of {len(READ)} outputs): ours vs null FMU",
           flush=True)
-    ours_vr = [fmu.vr(n) for n in READ]
-    null_vr = [null.vr("y")] * len(READ)  # same number of values read per step
+    ours_vr = fmu.vrs(READ)
+    null_vr = null.vrs(["y"]) * len(READ)  # same number of values read per step
     ours, base = [], []
     for _ in range(max(5, repeat)):
-        ours.append(comm_loop_ride(fmu, ours_vr, steps, h, reals={"speed": SPEED}))
+        ours.append(comm_loop_ride(fmu, ours_vr, steps, h, {"speed": SPEED}))
         base.append(comm_loop_ride(null, null_vr, steps, h))
     print(summary("escooter", ours))
     print(summary("null", base))
     added = (min(ours) - min(base)) / min(base)
-    per = lambda t: f"{t / steps * 1e6:.1f} µs"  # noqa: E731
+
+    def per(t: float) -> str:
+        return f"{t / steps * 1e6:.1f} µs"
+
     return [("b", f"**1 ms communication steps** under fmpy `FMU2Slave`: {steps:,} × (`doStep` "
                   f"+ `getReal` of {len(READ)} outputs), instantiate → free: ours "
                   f"{fmt_s(min(ours))} ({per(min(ours))}/step), same loop on a null FMU "
@@ -306,15 +256,17 @@ def part_b(fmu: Fmu, null: Fmu, duration: float, repeat: int):
              yes(added <= TARGET_ADDED))]
 
 
-def part_c(fmu: Fmu, duration: float, repeat: int):
-    from bench_lib import python_ride
+def part_c(fmu: Model, duration: float, repeat: int) -> list[Row]:
     print("c. Python/scipy reference ride vs the FMU (one doStep, linear tyres)", flush=True)
     harmonics = fmu_road_harmonics(fmu)
-    py, fm = [], []
-    py_res = fm_res = None
+    params = python_ride.Params.from_model(fmu)
+    py: list[float] = []
+    fm: list[float] = []
+    py_res: dict[str, Any] = {}
+    fm_res: dict[str, float] = {}
     for _ in range(repeat):
         t0 = time.perf_counter()
-        py_res = python_ride.ride(speed=SPEED, duration=duration, harmonics=harmonics)
+        py_res = python_ride.ride(params, speed=SPEED, duration=duration, harmonics=harmonics)
         py.append(time.perf_counter() - t0)
         wall, _, fm_res = one_step_ride(fmu, duration, liftoff=False)
         fm.append(wall)
@@ -325,7 +277,7 @@ def part_c(fmu: Fmu, duration: float, repeat: int):
     print(f"  comfort.index python {py_res['comfort.index']:.4f}, FMU "
           f"{fm_res['comfort.index']:.4f} ({diff * 100:+.2f} %); "
           f"{py_res['rhs_evaluations']:,} right-hand-side evaluations")
-    return [("c", "the ride the way a Python user writes it (`tools/bench_lib/python_ride.py`: "
+    return [("c", "the ride the way a Python user writes it (`escooter_tools.bench.python_ride`: "
                   "numpy road table, `solve_ivp` RK45 rtol 1e-6, bilinear Wk/Wd + `lfilter` at "
                   f"1 kHz, r.m.s.): {fmt_s(min(py))}, "
                   f"{py_res['rhs_evaluations']:,} RHS calls; the FMU, one `doStep`, "
@@ -336,7 +288,7 @@ def part_c(fmu: Fmu, duration: float, repeat: int):
              yes(speedup >= TARGET_PYTHON))]
 
 
-def part_d(study_args: str):
+def part_d(study_args: str) -> list[Row]:
     tool = ROOT / "tools" / "study"
     if not tool.is_file():
         print("d. tools/study does not exist yet: pending", flush=True)
@@ -367,7 +319,8 @@ def part_d(study_args: str):
 
 # --------------------------------------------------------------------------- table
 
-def table(m: dict, rows, repeat: int, duration: float, step_ms: str) -> str:
+def table(m: dict[str, Any], rows: Sequence[Row], repeat: int, duration: float,
+          step_ms: str) -> str:
     load = " / ".join(f"{x:.2f}" for x in m["load"])
     lines = [
         f"Machine: `nproc` {m['nproc']}, {m['cpu']}; load average at the start "
@@ -383,7 +336,7 @@ def table(m: dict, rows, repeat: int, duration: float, step_ms: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def main(argv=None) -> int:
+def main(argv: Sequence[str] | None = None) -> int:
     m = machine()
     args = parse_args(sys.argv[1:] if argv is None else argv)
     if not args.fmu.is_file():
@@ -394,10 +347,9 @@ def main(argv=None) -> int:
     exe = build_profile_ride(not args.no_build)
     rows = []
     with tempfile.TemporaryDirectory(prefix="bench-e2e-") as tmp:
-        fmu = Fmu(args.fmu, Path(tmp))
-        null = Fmu(null_path, Path(tmp))
-        step = fmu.vars.get("solver.step")
-        step_ms = f"{float(step.start) * 1e3:g} ms" if step is not None else "?"
+        fmu = Model(args.fmu, Path(tmp) / "escooter")
+        null = Model(null_path, Path(tmp) / "null")
+        step_ms = f"{fmu.real_start('solver.step') * 1e3:g} ms"
         if "a" not in args.skip:
             rows += part_a(fmu, exe, duration, args.repeat)
         if "b" not in args.skip:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import cast
 
 import numpy as np
 import pandas as pd
@@ -23,7 +24,7 @@ Point = tuple[float, float]
 
 LEVEL = 1.5  # m/s2
 # paper Table 12 [km/h]; rigid DE is "< 5" (None: only checked for being below 5 km/h)
-PAPER_TABLE12 = {
+PAPER_TABLE12: dict[str, dict[str, float | None]] = {
     "flexible": {"AB": 20.0, "BC": 14.0, "CD": 10.0, "DE": 7.0},
     "rigid": {"AB": 18.0, "BC": 11.0, "CD": 6.0, "DE": None},
 }
@@ -90,8 +91,9 @@ def evaluate(df: pd.DataFrame, group: str = "flexible") -> pd.DataFrame:
     'iso' from the same rides scaled by sqrt(2*pi) (exact: the linear tyre makes every r.m.s.
     proportional to the road amplitude). Returns a pandas DataFrame, one row per grid point."""
     rows = []
-    for (i_pitch, alpha0), g in df.groupby(["I_pitch", "alpha0_deg"], sort=True):
-        row: dict[str, float] = {"I_pitch": i_pitch, "alpha0_deg": alpha0}
+    for key, g in df.groupby(["I_pitch", "alpha0_deg"], sort=True):
+        i_pitch, alpha0 = cast(tuple[float, float], key)
+        row: dict[str, float] = {"I_pitch": float(i_pitch), "alpha0_deg": float(alpha0)}
         for conv, level in (("paper", LEVEL), ("iso", LEVEL / ISO_OVER_PAPER)):
             for how, fn in (("raw", speeds), ("model", model_speeds)):
                 v = fn(g, level)
@@ -104,7 +106,7 @@ def evaluate(df: pd.DataFrame, group: str = "flexible") -> pd.DataFrame:
 
 def best(table: pd.DataFrame, conv: str = "paper", how: str = "model") -> pd.Series:
     """The grid point with the smallest squared log-error."""
-    return table.loc[table[f"{conv}:{how}:sse"].idxmin()]
+    return table.iloc[int(np.argmin(table[f"{conv}:{how}:sse"].to_numpy()))]
 
 
 def at(table: pd.DataFrame, i_pitch: float, alpha0: float) -> pd.Series | None:

@@ -3,11 +3,12 @@ FMI master.
 
 Runs the 500-ride design (5 roads AB..EF x 5 speeds x tyre stiffness 1.3e5, 2.4e5, 3.5e5
 flexible / 1e6 rigid x 5 front-suspension levels, 1 km each) on the escooter FMU with fmpy's
-FMU2Slave API (escooter_tools.fmu), in parallel on Dask: a local cluster on all cores, or any Dask scheduler
-(`--scheduler tcp://host:8786`) to spread the rides over machines. One ride = one doStep: the
-FMU computes ISO 2631-1 internally. Then fits the paper's regression models (eqs. 20-26),
-computes the speeds at a comfort index of 1.5 m/s2 (paper Table 12), calibrates the two unknown
-parameters (body.I_pitch, fork.alpha0) against Table 12 and writes a Markdown report.
+FMU2Slave API (escooter_tools.fmu), in parallel on Dask: a local cluster on all cores, or any
+Dask scheduler (`--scheduler tcp://host:8786`) to spread the rides over machines. One ride =
+one doStep: the FMU computes ISO 2631-1 internally. Then fits the paper's regression models
+(eqs. 20-26), computes the speeds at a comfort index of 1.5 m/s2 (paper Table 12), calibrates
+the two unknown parameters (body.I_pitch, fork.alpha0) against Table 12 and writes a Markdown
+report.
 
 Outputs in --out (default out/study): results.csv (+ results.parquet), fits.csv, table12.csv,
 calibration.csv, timings.csv, report.md and its PNGs; for the full design the report is also
@@ -145,7 +146,7 @@ def main(argv: Sequence[str] | None = None, client: Client | None = None) -> int
 
     own_client = client is None
     cluster = None
-    if own_client:
+    if client is None:
         client, cluster = connect(args.workers, args.scheduler)
     nworkers = len(client.nthreads())
     where = args.scheduler or ("local cluster" if own_client else "given client")

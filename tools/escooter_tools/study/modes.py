@@ -24,8 +24,8 @@ def frequencies(defaults: Mapping[str, Value], **over: float) -> list[float]:
     Lf = p["geometry.wheelbase"] / 2 - p["body.x_cg"]
     kw = p["tire.k"]
     ks = math.cos(p["fork.alpha0"]) * p["suspension.k"]
-    I = p["body.I_pitch"]
-    mass = np.array([[M + m, -m * Lb, 0.0], [-m * Lb, I + m * Lb ** 2, 0.0], [0.0, 0.0, m]])
+    i_pitch = p["body.I_pitch"]
+    mass = np.array([[M + m, -m * Lb, 0.0], [-m * Lb, i_pitch + m * Lb ** 2, 0.0], [0.0, 0.0, m]])
     stiff = np.array([[ks + kw, ks * Lf - kw * Lb, -ks],
                       [ks * Lf - kw * Lb, ks * Lf ** 2 + kw * Lb ** 2, -ks * Lf],
                       [-ks, -ks * Lf, ks + kw]])

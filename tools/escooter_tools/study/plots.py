@@ -66,11 +66,11 @@ def speed_curves(df: pd.DataFrame, out: Path, defaults: design.Defaults,
         for (amp, road), g in ref.groupby(["amplitude", "road"]):
             g = g.sort_values("speed_kmh")
             ax.plot(g["speed_kmh"], g["comfort.index"], "-o" if amp == "paper" else "--s",
-                    color=ROAD_COLOURS[road], ms=4, lw=1.2 if amp == "paper" else 0.8,
+                    color=ROAD_COLOURS[str(road)], ms=4, lw=1.2 if amp == "paper" else 0.8,
                     label=f"{road} {amp}")
         for road, v in calibration.PAPER_TABLE12[group].items():
             if v is not None:
-                ax.plot([v], [calibration.LEVEL], "*", color=ROAD_COLOURS[road], ms=13,
+                ax.plot([v], [calibration.LEVEL], "*", color=ROAD_COLOURS[str(road)], ms=13,
                         mec="k", mew=0.6)
         ax.axhline(calibration.LEVEL, color="k", lw=0.8)
         ax.set_yscale("log")
@@ -129,7 +129,7 @@ def liftoff(effect: pd.DataFrame | None, out: Path) -> str | None:
         e = effect[effect["amplitude"] == amp]
         for road, g in e.groupby("road"):
             ax.loglog(g["comfort.index:off"], g["comfort.index:on"], ".", ms=5,
-                      color=ROAD_COLOURS[road], label=road)
+                      color=ROAD_COLOURS[str(road)], label=road)
         lo = min(e["comfort.index:off"].min(), e["comfort.index:on"].min())
         hi = max(e["comfort.index:off"].max(), e["comfort.index:on"].max())
         ax.plot([lo, hi], [lo, hi], "k-", lw=0.8)

@@ -7,9 +7,10 @@ from __future__ import annotations
 import math
 import os
 import platform
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import pandas as pd
@@ -20,6 +21,9 @@ from .regression import Fit, fmt_speed
 
 ROADS4 = ["AB", "BC", "CD", "DE"]
 SQRT_2PI = math.sqrt(2 * math.pi)
+# the paper's flexible-tyre Table 12 speeds [km/h], all given as numbers
+PAPER_FLEXIBLE = {k: float(v) for k, v in calibration.PAPER_TABLE12["flexible"].items()
+                  if v is not None}
 
 
 @dataclass
@@ -44,7 +48,7 @@ class Context:
     out_dir: Path = field(default=Path("."))  # where the PNGs are looked up (set by write())
 
 
-def table(headers: list[str], rows: list[list[object]]) -> str:
+def table(headers: list[str], rows: Sequence[Sequence[object]]) -> str:
     """A Markdown table of already formatted cells (pandas + tabulate, no re-parsing)."""
     cells = pd.DataFrame([[str(c) for c in r] for r in rows], columns=headers)
     return str(cells.to_markdown(index=False, disable_numparse=True))
@@ -63,6 +67,18 @@ def speed_with_ci(v: float, lo: float, hi: float) -> str:
     if 5.0 <= v <= 25.0 and math.isfinite(lo) and math.isfinite(hi):
         return f"{cell} ({lo:.1f}–{hi:.1f})"
     return cell
+
+
+def sign(values: pd.Series) -> str:
+    """'positive' / 'negative' when every value has that sign, else 'mixed'."""
+    if (values > 0).all():
+        return "positive"
+    return "negative" if (values < 0).all() else "mixed"
+
+
+def rms_percent(sse: float, roads: int = 4) -> float:
+    """The r.m.s. relative error [%] of `roads` speeds from their sum of squared log errors."""
+    return 100 * (math.exp(math.sqrt(sse / roads)) - 1)
 
 
 def unknowns_text(ctx: Context) -> str:
@@ -117,6 +133,7 @@ def section_run(ctx: Context) -> str:
         load = " Load average when the report was written: " + ", ".join(
             f"{x:.1f}" for x in os.getloadavg()) + " (1, 5, 15 min)."
     full = ctx.subset is None
+    subset_note = "" if full else f" (here a subset of {ctx.subset})"
     text = [
         "## 1. What was run",
         "",
@@ -131,7 +148,7 @@ def section_run(ctx: Context) -> str:
             ["tyre contact", "lift-off on (FMU default), off (the paper's linear tyre)"],
         ]),
         "",
-        f"5 x 5 x 4 x 5 = 500 rides of 1 km per study{'' if full else f' (here a subset of {ctx.subset})'}: "
+        f"5 x 5 x 4 x 5 = 500 rides of 1 km per study{subset_note}: "
         "375 on flexible tyres and 125 on the rigid one. The paper names four suspension "
         "levels (1.3e5, 2.4e5, 3.5e5 N/m and 1e6 N/m for a rigid or absent suspension); its "
         f"run count needs a fifth, which it does not name. **We use {sci(ctx.fifth)} N/m**"
@@ -213,7 +230,8 @@ def section_regression(ctx: Context, img: str) -> str:
     on = ft[ft["study"].str.endswith("on")]
     if len(on):
         text += [f"- With lift-off, C = {on['C'].min():.3f}–{on['C'].max():.3f} and adjusted "
-                 f"R² = {on['adj_r2'].min():.3f}–{on['adj_r2'].max():.3f}: on rough roads the tyres "
+                 f"R² = {on['adj_r2'].min():.3f}–{on['adj_r2'].max():.3f}: on rough roads the "
+                 "tyres "
                  "leave the road and the response is no longer proportional to the amplitude."]
     a = {s: ft[(ft["study"] == s)] for s in ("iso-liftoff-off", "paper-liftoff-off")}
     if all(len(x) for x in a.values()):
@@ -223,11 +241,15 @@ def section_regression(ctx: Context, img: str) -> str:
                  "E are identical."]
     flex = ft[(ft["group"] == "flexible") & (ft["index"] == "comfort.index")]
     if len(flex):
-        sign_d = "positive" if (flex["D"] > 0).all() else ("negative" if (flex["D"] < 0).all() else "mixed")
-        sign_e = "negative" if (flex["E"] < 0).all() else ("positive" if (flex["E"] > 0).all() else "mixed")
-        text += [f"- D (tyre term, flexible) is {sign_d}: {'a stiffer tyre lowers' if sign_d == 'positive' else 'a stiffer tyre raises' if sign_d == 'negative' else 'tyre stiffness has no consistent effect on'} "
+        sign_d, sign_e = sign(flex["D"]), sign(flex["E"])
+        tyre = {"positive": "a stiffer tyre lowers", "negative": "a stiffer tyre raises",
+                "mixed": "tyre stiffness has no consistent effect on"}[sign_d]
+        spring = {"negative": "a stiffer suspension raises",
+                  "positive": "a stiffer suspension lowers",
+                  "mixed": "no consistent effect on"}[sign_e]
+        text += [f"- D (tyre term, flexible) is {sign_d}: {tyre} "
                  f"the fitted comfort index; E (suspension term) is {sign_e}: "
-                 f"{'a stiffer suspension raises' if sign_e == 'negative' else 'a stiffer suspension lowers' if sign_e == 'positive' else 'no consistent effect on'} it "
+                 f"{spring} it "
                  "(section 4.3)."]
     text += [""]
     main = pick(ctx, ["paper-liftoff-off", "paper-liftoff-on", "iso-liftoff-off"])
@@ -236,7 +258,8 @@ def section_regression(ctx: Context, img: str) -> str:
         if (ctx_out(ctx) / name).exists():
             if study == main:
                 text += [f"![Observed vs predicted, {study}]({img}{name})", ""]
-    others = [s for s in studies_present(ctx) if s != main and (ctx_out(ctx) / f"fig5-{s}.png").exists()]
+    others = [s for s in studies_present(ctx)
+              if s != main and (ctx_out(ctx) / f"fig5-{s}.png").exists()]
     if others:
         text += ["Observed vs predicted for the other studies: " + ", ".join(
             f"[{s}]({img}fig5-{s}.png)" for s in others) + ".", ""]
@@ -353,7 +376,8 @@ def section_speed(ctx: Context) -> list[str]:
              & (df["suspension.k"] == kfs)].sort_values("speed_kmh")
     text = ["### 4.2 Speed dependence is not a power law", ""]
     if len(ref) == len(design.SPEEDS_KMH):
-        vals = ", ".join(f"{v:g} km/h {c:.3f}" for v, c in zip(ref["speed_kmh"], ref["comfort.index"]))
+        vals = ", ".join(f"{v:g} km/h {c:.3f}"
+                         for v, c in zip(ref["speed_kmh"], ref["comfort.index"]))
         dips = [v for i, v in enumerate(ref["speed_kmh"].to_numpy()[1:-1], 1)
                 if ref["comfort.index"].iloc[i] < ref["comfort.index"].iloc[i - 1]]
         f = modes.frequencies(ctx.defaults.parameters)
@@ -365,7 +389,8 @@ def section_speed(ctx: Context) -> list[str]:
             null, mode = min(((n, m) for n in nulls for m in f[:2]), key=lambda p: abs(p[0] - p[1]))
             text += ["", f"The index falls between {v - 5:g} and {v:g} km/h. The model's body "
                      f"modes are at {f[0]:.2f} and {f[1]:.2f} Hz (front wheel {f[2]:.0f} Hz; "
-                     "undamped, docs/model.md#mechanics equations at the defaults), inside the flat part of Wk "
+                     "undamped, docs/model.md#mechanics equations at the defaults), inside the "
+                     "flat part of Wk "
                      f"(4–12.5 Hz). At {v:g} km/h the rear wheel meets the front wheel's road in "
                      "antiphase at " + ", ".join(f"{x:.2f}" for x in nulls) + " Hz (f = "
                      "(2n+1)·v / 2·wheelbase), where the heave input cancels; the null at "
@@ -397,15 +422,18 @@ def section_stiffness(ctx: Context, img: str) -> list[str]:
         text += ["", f"Within the flexible tyres the fitted D is {D:+.3f}: "
                  + ("comfort improves with a stiffer tyre on average, the opposite of the paper's "
                     "conclusion that stiffer wheels and suspension worsen comfort."
-                    if D > 0 else "comfort worsens with a stiffer tyre on average, as in the paper.")]
+                    if D > 0 else
+                    "comfort worsens with a stiffer tyre on average, as in the paper.")]
     df = ctx.df
     kw_ref, kfs_ref = ctx.defaults.reference("flexible")
     d = df[(df["study"] == study) & (df["road"] == "AB") & (df["suspension.k"] == kfs_ref)]
     if len(d):
         piv = d.pivot_table(index="speed_kmh", columns="tire.k", values="comfort.index")
         rows = [[f"{v:g}"] + [f"{x:.3f}" for x in piv.loc[v]] for v in piv.index]
-        text += ["", f"Comfort index [m/s²] on road AB at suspension.k = {sci(kfs_ref)} N/m ({study}):", "",
-                 table(["speed [km/h]"] + [f"tire.k {sci(k)}" for k in piv.columns], rows), ""]
+        text += ["", f"Comfort index [m/s²] on road AB at suspension.k = {sci(kfs_ref)} N/m "
+                 f"({study}):", "",
+                 table(["speed [km/h]"] + [f"tire.k {sci(float(k))}" for k in piv.columns],
+                       rows), ""]
         nonmono = sum(not (np.all(np.diff(row) > 0) or np.all(np.diff(row) < 0))
                       for row in piv.to_numpy())
         text += [f"At {nonmono} of the {len(piv)} speeds the index is not monotonic in tire.k."]
@@ -413,7 +441,8 @@ def section_stiffness(ctx: Context, img: str) -> list[str]:
              for k in design.FLEXIBLE_TYRES + [design.RIGID_TYRE]]
     text += ["", "In the model the rear wheel is pinned to the frame, so at the rear the tyre is "
              "the body's only spring and tire.k sets the body modes (undamped, "
-             f"docs/model.md#mechanics equations, suspension.k {sci(kfs_ref)}): " + "; ".join(f"tire.k {sci(k)}: {f[0]:.1f} and {f[1]:.1f} Hz"
+             f"docs/model.md#mechanics equations, suspension.k {sci(kfs_ref)}): "
+             + "; ".join(f"tire.k {sci(k)}: {f[0]:.1f} and {f[1]:.1f} Hz"
                                                  for k, f in freqs)
              + ". Wk is flat (within ~10 %) from 4 to 12.5 Hz and falls above; which mode sits "
              "in that band, and how it lines up with the wheelbase filtering of section 4.2, "
@@ -434,7 +463,7 @@ def section_suspension(ctx: Context) -> list[str]:
     m = ft[(ft["study"] == study) & (ft["index"] == "comfort.index")]
     text = ["### 4.4 Front suspension", ""]
     if len(m):
-        text += ["Fitted E (comfort, " + study + "): " + ", ".join(
+        text += [f"Fitted E (comfort, {study}): " + ", ".join(
             f"{r['group']} {r['E']:+.3f}" for _, r in m.iterrows())
             + ". A negative E means a stiffer suspension raises the index, the direction the "
             "paper reports."]
@@ -447,8 +476,10 @@ def section_suspension(ctx: Context) -> list[str]:
         nonmono = sum(not (np.all(np.diff(row) > 0) or np.all(np.diff(row) < 0))
                       for row in piv.to_numpy())
         spread = (piv.max(axis=1) / piv.min(axis=1) - 1).to_numpy()
-        text += ["", f"Comfort index [m/s²] on road AB at tire.k = {sci(kw_ref)} N/m ({study}):", "",
-                 table(["speed [km/h]"] + [f"suspension.k {sci(k)}" for k in piv.columns], rows),
+        text += ["", f"Comfort index [m/s²] on road AB at tire.k = {sci(kw_ref)} N/m "
+                 f"({study}):", "",
+                 table(["speed [km/h]"]
+                       + [f"suspension.k {sci(float(k))}" for k in piv.columns], rows),
                  "", f"Across the five springs the index changes by {100 * spread.min():.0f}–"
                  f"{100 * spread.max():.0f} % at a given speed, and at {nonmono} of the "
                  f"{len(piv)} speeds not monotonically (the suspension acts at the front only; "
@@ -459,7 +490,8 @@ def section_suspension(ctx: Context) -> list[str]:
 def section_liftoff(ctx: Context, img: str) -> list[str]:
     e = ctx.liftoff
     text = ["### 4.5 Tyre lift-off", "",
-            "The FMU's default tyre pushes but never pulls (contact force max(0, F_c), tire.liftoff "
+            "The FMU's default tyre pushes but never pulls (contact force max(0, F_c), "
+            "tire.liftoff "
             "= true); the paper's model is linear (false). The two agree exactly while no tyre "
             "leaves the road, so a ride whose results differ is one in which a tyre left the "
             "road at least once."]
@@ -477,7 +509,8 @@ def section_liftoff(ctx: Context, img: str) -> list[str]:
         if len(a):
             text += [f"- {amp} amplitudes, road AB: a tyre leaves the road in "
                      f"{int(a['differs'].sum())} of {len(a)} rides; comfort index changes by "
-                     f"{100 * (a['ratio'].min() - 1):+.0f} % to {100 * (a['ratio'].max() - 1):+.0f} %."]
+                     f"{100 * (a['ratio'].min() - 1):+.0f} % to "
+                     f"{100 * (a['ratio'].max() - 1):+.0f} %."]
     for amp in sorted(e["amplitude"].unique()):
         a = e[(e["amplitude"] == amp) & (e["road"] == "AB") & e["differs"]]
         if len(a):
@@ -560,7 +593,7 @@ def section_calibration(ctx: Context, img: str) -> list[str]:
                 rows.append([conv, how, label, f"{r['I_pitch']:g}", f"{r['alpha0_deg']:g}"]
                             + [f"{r[f'{conv}:{how}:{x}']:.1f}" for x in ROADS4]
                             + [f"{r[f'{conv}:{how}:sse']:.3f}",
-                               f"{100 * (math.exp(math.sqrt(r[f'{conv}:{how}:sse'] / 4)) - 1):.1f} %"])
+                               f"{rms_percent(r[f'{conv}:{how}:sse']):.1f} %"])
     text += ["", table(["amplitudes", "speeds", "point", "I_pitch", "alpha0 [°]", "AB", "BC",
                         "CD", "DE", "Σ log²", "r.m.s. error"],
                        rows + [["", "", "**paper**", "", "", "20", "14", "10", "7", "", ""]]), ""]
@@ -572,7 +605,7 @@ def section_calibration(ctx: Context, img: str) -> list[str]:
     text += [f"- Best point (paper amplitudes): I_pitch = {bm['I_pitch']:g} kg m², alpha0 = "
              f"{bm['alpha0_deg']:g}° by the model objective; I_pitch = {br['I_pitch']:g} kg m², "
              f"alpha0 = {br['alpha0_deg']:g}° by the raw one."]
-    resid = [math.log(bm[f"paper:model:{x}"] / calibration.PAPER_TABLE12["flexible"][x]) for x in ROADS4]
+    resid = [math.log(bm[f"paper:model:{x}"] / PAPER_FLEXIBLE[x]) for x in ROADS4]
     text += ["- Residuals ln(ours/paper) at the best model point: " + ", ".join(
         f"{x} {r:+.3f}" for x, r in zip(ROADS4, resid)) + "."]
     cr = ctx.calibration_rigid
@@ -589,15 +622,15 @@ def section_calibration(ctx: Context, img: str) -> list[str]:
                        + [f"{x} raw" for x in ROADS4],
                        rr + [["**paper**", "", "18", "11", "6", "< 5", "18", "11", "6", "< 5"]]),
                  ""]
-    def rms(r: pd.Series, conv: str = "paper", how: str = "model") -> float:
-        return 100 * (math.exp(math.sqrt(r[f"{conv}:{how}:sse"] / 4)) - 1)
+    def rms(r: pd.Series | None, conv: str = "paper", how: str = "model") -> float:
+        return rms_percent(r[f"{conv}:{how}:sse"]) if r is not None else math.nan
 
-    paper = [calibration.PAPER_TABLE12["flexible"][x] for x in ROADS4]
+    paper = [PAPER_FLEXIBLE[x] for x in ROADS4]
     slope = np.polyfit(np.log([design.ROADS[x] / 1e-6 for x in ROADS4]), np.log(paper), 1)[0]
     iso_best = calibration.best(cal, "iso", "model")
     per_i = cal.groupby("I_pitch")["paper:model:sse"].min()
-    good = [i for i, v in per_i.items() if 100 * (math.exp(math.sqrt(v / 4)) - 1) < 2.0]
-    grid_i = sorted(per_i.index)
+    good = [float(cast(float, i)) for i, v in per_i.items() if rms_percent(v) < 2.0]
+    grid_i = sorted(float(i) for i in per_i.index)
     pos = [grid_i.index(i) for i in good]
     if good and pos == list(range(pos[0], pos[0] + len(pos))) and len(good) > 1:
         valley = f"every I_pitch from {min(good):g} to {max(good):g} kg m² stays below 2 %"
@@ -637,7 +670,8 @@ def section_calibration(ctx: Context, img: str) -> list[str]:
                      f"speeds move by at most {100 * dev:.0f} % between them: calibrating these "
                      "two parameters does not remove that difference (section 4.3)."]
         elif worse:
-            text += ["", f"At {sum(worse)} of the {len(worse)} checked points the rigid tyre is less "
+            text += ["", f"At {sum(worse)} of the {len(worse)} checked points the rigid tyre is "
+                     "less "
                      "comfortable than the flexible one on every road, as in the paper."]
     name = "calibration-paper.png"
     if (ctx_out(ctx) / name).exists():
@@ -688,9 +722,9 @@ def summary(ctx: Context) -> list[str]:
     if s in studies_present(ctx):
         out.append("- With iso amplitudes (flexible, linear, model): " + ", ".join(
             f"{r} {fmt_speed(t12(ctx, s, 'flexible', r, 'model'))}" for r in ROADS4) + " km/h.")
-    s = pick(ctx, ["paper-liftoff-off", "iso-liftoff-off", "paper-liftoff-on"])
-    fl = [t12(ctx, s, "flexible", r, "model") for r in ROADS4]
-    rg = [t12(ctx, s, "rigid", r, "model") for r in ROADS4]
+    best = pick(ctx, ["paper-liftoff-off", "iso-liftoff-off", "paper-liftoff-on"])
+    fl = [t12(ctx, best, "flexible", r, "model") for r in ROADS4]
+    rg = [t12(ctx, best, "rigid", r, "model") for r in ROADS4]
     if all(math.isfinite(x) for x in fl + rg):
         if sum(b > a for a, b in zip(fl, rg)) >= 2:
             out.append("- Not reproduced: the paper's rigid tyre is less comfortable than the "
@@ -701,12 +735,13 @@ def summary(ctx: Context) -> list[str]:
                        "ones (section 4.3).")
     if ctx.calibration is not None and len(ctx.calibration):
         b = calibration.best(ctx.calibration, "paper", "model")
-        rms = 100 * (math.exp(math.sqrt(b["paper:model:sse"] / 4)) - 1)
+        rms = rms_percent(b["paper:model:sse"])
         d = calibration.at(ctx.calibration, *ctx.defaults.unknowns)
-        rms_d = (100 * (math.exp(math.sqrt(d["paper:model:sse"] / 4)) - 1)) if d is not None else math.nan
+        rms_d = rms_percent(d["paper:model:sse"]) if d is not None else math.nan
         out.append(f"- Calibration of body.I_pitch / fork.alpha0 against the flexible row: "
-                   f"{rms_d:.1f} % r.m.s. at the assumed {unknowns_text(ctx)}, {rms:.1f} % at the best "
-                   f"grid point {b['I_pitch']:g} kg m² / {b['alpha0_deg']:g}°; the unknowns are not "
+                   f"{rms_d:.1f} % r.m.s. at the assumed {unknowns_text(ctx)}, {rms:.1f} % at "
+                   f"the best grid point {b['I_pitch']:g} kg m² / {b['alpha0_deg']:g}°; the "
+                   "unknowns are not "
                    "identified and the rigid row stays unreproduced (section 4.7), so the "
                    "defaults are kept.")
     return out + [""]
@@ -742,7 +777,8 @@ def write(ctx: Context, out: Path, img_prefix: str = "", name: str = "report.md"
     parts += ["## 5. Files", "",
               "In the output folder (`out/study` by default): `results.csv` / `results.parquet` "
               "(one row per ride: the design's columns, then every parameter, calculated parameter "
-              "and output of the FMU read back at the end of the ride, timings, worker), `fits.csv`, `table12.csv`, "
+              "and output of the FMU read back at the end of the ride, timings, worker), "
+              "`fits.csv` (with the coefficients' 95 % intervals), `table12.csv`, "
               "`calibration.csv`, `timings.csv`, this report and its PNGs.", ""]
     path = out / name
     path.write_text("\n".join(parts))
@@ -754,9 +790,9 @@ def make_plots(ctx: Context, out: Path) -> None:
         plots.fig5(ctx.fits, study, out)
     for lo in ("off", "on"):
         plots.speed_curves(ctx.df, out, ctx.defaults, lo)
-    study = pick(ctx, ["paper-liftoff-off", "iso-liftoff-off", "paper-liftoff-on"])
-    if study:
-        plots.stiffness(ctx.df, out, ctx.defaults, study)
+    chosen = pick(ctx, ["paper-liftoff-off", "iso-liftoff-off", "paper-liftoff-on"])
+    if chosen:
+        plots.stiffness(ctx.df, out, ctx.defaults, chosen)
     plots.liftoff(ctx.liftoff, out)
     plots.calibration_map(ctx.calibration, out, ctx.defaults, "paper")
     plots.seeds(ctx.seeds, out, ctx.defaults)

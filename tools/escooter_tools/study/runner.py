@@ -26,7 +26,7 @@ import time
 import zipfile
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from distributed import Client, LocalCluster, WorkerPlugin, as_completed, get_worker
 
@@ -41,7 +41,7 @@ PLUGIN_PREFIX = "escooter-fmu-"
 # --------------------------------------------------------------------------- worker side
 
 
-class FmuPlugin(WorkerPlugin):  # type: ignore[misc]
+class FmuPlugin(WorkerPlugin):
     """Per-worker state of the study: the FMU extracted once, one instance per thread."""
 
     def __init__(self, blob: bytes, sha: str) -> None:
@@ -110,7 +110,7 @@ def ride_on_worker(plugin_name: str, params: dict[str, Value], stop_time: float,
     every parameter, calculated parameter and output at the end, plus timing and the worker."""
     t0 = time.perf_counter()
     worker = f"{socket.gethostname()}:{os.getpid()}"
-    plugin: FmuPlugin = get_worker().plugins[plugin_name]
+    plugin = cast(FmuPlugin, get_worker().plugins[plugin_name])
     try:
         inst = plugin.instance()
         inst.initialize(stop_time=stop_time, start_values=params)
@@ -160,7 +160,7 @@ def ship_code(client: Client) -> None:
     installed package, and an upload would put a temporary zip first on this sys.path."""
     from distributed import Scheduler
 
-    address = client.scheduler.address
+    address = getattr(client.scheduler, "address", None)
     if any(getattr(s, "address", None) == address for s in list(Scheduler._instances)):
         return
     package = Path(__file__).resolve().parents[1]
