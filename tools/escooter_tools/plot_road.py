@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Plot a road profile and its one-sided PSD against the ISO 8608 class boundaries.
 
 Reads a CSV written by the `road_profile` binary (`distance,height[,slope]`, or
@@ -8,9 +7,9 @@ angular spatial frequency Omega [rad/m] on log-log axes, with the ISO 8608 class
 Phi = phi0_class * (Omega / 1 rad/m)^-2 for AB, BC, CD, DE and EF.
 
 Examples:
-    tools/plot_road.py road.csv -o road.png
-    tools/plot_road.py -o bc.png --run --phi0 8e-6 --seed 3   # runs the CLI (cargo)
-    tools/plot_road.py ride.csv --speed 5.56 --method periodogram
+    tools/plot-road road.csv -o road.png
+    tools/plot-road -o bc.png --run --phi0 8e-6 --seed 3   # runs the CLI (cargo)
+    tools/plot-road ride.csv --speed 5.56 --method periodogram
 
 The PSD is normalised so that its integral over Omega is the variance of the profile: for the
 built-in road with the ISO amplitude convention it lies on Phi(Omega) = phi0*Omega^-2 inside
@@ -23,19 +22,16 @@ import subprocess
 import sys
 import tempfile
 
-import matplotlib
 import numpy as np
 from numpy.typing import NDArray
 
-matplotlib.use("Agg")  # headless: only files are written
-import matplotlib.pyplot as plt
+from .paths import ROOT
 
-# ISO 8608 class boundaries, phi0 in m^3 at Omega0 = 1 rad/m (docs/model.md#road).
 Array = NDArray[np.float64]
 
+# ISO 8608 class boundaries, phi0 in m^3 at Omega0 = 1 rad/m (docs/model.md#road).
 ISO_CLASS_BOUNDARIES = [("AB", 2e-6), ("BC", 8e-6), ("CD", 32e-6), ("DE", 128e-6), ("EF", 512e-6)]
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def run_road_profile(road_args: list[str], binary: str | None) -> str:
@@ -48,7 +44,7 @@ def run_road_profile(road_args: list[str], binary: str | None) -> str:
         cmd = ["cargo", "run", "--quiet", "--release", "--bin", "road_profile", "--"]
     cmd += list(road_args) + ["--out", path]
     try:
-        subprocess.run(cmd, check=True, cwd=REPO)
+        subprocess.run(cmd, check=True, cwd=ROOT)
     except (OSError, subprocess.CalledProcessError) as e:
         os.unlink(path)
         sys.exit(f"plot_road: cannot run road_profile ({' '.join(cmd)}): {e}")
@@ -111,7 +107,13 @@ def psd_welch(z: Array, ds: float, segment: int) -> tuple[Array, Array]:
 
 
 def main() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")  # headless: only files are written
+    import matplotlib.pyplot as plt
+
     ap = argparse.ArgumentParser(
+        prog="tools/plot-road",
         description=__doc__.split("\n\n")[0],
         epilog="Everything after --run is passed to road_profile (see road_profile --help); "
         "its --phi0 and --waviness also set the nominal line.",
