@@ -119,7 +119,8 @@ def test_no_stop_time_gives_the_same_ride(ride, fmu, outputs, master):
 @pytest.mark.parametrize("master", ["fmu2slave", "ecospy"])
 def test_step_of_stop_time_over_500(ride, fmu, outputs, master):
     """A coarse step (stop_time/500 = 60 ms) runs and tracks the 10 ms ride within 0.1 %
-    of each output's range (SPEC §4: outputs independent of the communication step)."""
+    of each output's range (docs/model.md#numerics: outputs independent of the communication
+    step)."""
     coarse_scenario = replace(BUILTIN_ROAD, name="coarse", step=BUILTIN_ROAD.stop_time / 500)
     run = ecospy_run if master == "ecospy" else standard_run
     coarse = run(fmu, outputs, coarse_scenario)

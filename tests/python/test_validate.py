@@ -84,6 +84,7 @@ def test_model_description_identity(fmu):
         assert "binaries/linux64/escooter.so" in z.namelist()
 
 
-def test_model_description_has_the_spec_variables(fmu):
+def test_model_description_has_the_documented_variables(fmu):
+    """Every variable docs/model.md#fmi-interface names is declared."""
     names = {v.name for v in read_model_description(str(fmu)).modelVariables}
     assert [n for n in REQUIRED if n not in names] == []
