@@ -169,8 +169,9 @@ def section_run(ctx: Context) -> str:
         "state, setupExperiment(0, T), initialization, doStep(0, T), outputs read, fmi2Reset): "
         f"the FMU evaluates ISO 2631-1 internally on its own grid (solver.step = "
         f"{1000 * (ctx.fmu or {}).get('solver_step', float('nan')):g} ms, the FMU default), so "
-        "one step gives the same values as any finer communication step. Every worker process "
-        "extracts the FMU once and reuses one instance."
+        "one step gives the same values as any finer communication step. The FMU reaches "
+        "every Dask worker once, in a worker plugin (distributed's WorkerPlugin) that "
+        "extracts it and keeps one instance per worker thread, reused for every ride."
         + (f" FMU: GUID `{ctx.fmu['guid']}`, sha256 `{ctx.fmu['sha256'][:16]}…`."
            if ctx.fmu and ctx.fmu.get("guid") else ""),
         "",
