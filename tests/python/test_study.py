@@ -12,8 +12,9 @@ import pandas as pd
 import pytest
 from scipy import stats
 
+from escooter_tools.fmu import Model
+from escooter_tools.study import calibration, design, regression
 from escooter_tools.study import cli as study_cli
-from escooter_tools.study import design, regression
 from escooter_tools.study.runner import Runner
 
 RMS_OUTPUTS = [f"{p}.{q}" for p in ("feet", "seat")
@@ -53,6 +54,20 @@ def test_design_is_the_papers():
     assert {r["params"]["road.phi0"] for r in rides} == {2e-6, 8e-6, 32e-6, 128e-6, 512e-6}
     assert design.subset(rides, 8, 3) == design.subset(rides, 8, 3)
     assert len({id(r) for r in design.subset(rides, 8, 3)}) == 8
+
+
+def test_defaults_come_from_the_fmu_and_lie_on_the_calibration_grid(fmu):
+    """The study's reference tyre/spring and the two unknowns are the FMU's start values, and
+    the assumed point is one of the grid's (15 degrees survives the radians round trip)."""
+    with Model(fmu) as model:
+        defaults = design.Defaults.from_starts(model.starts("parameter"))
+        assert defaults.reference("flexible") == (model.real_start("tire.k"),
+                                                  model.real_start("suspension.k"))
+        assert defaults.i_pitch == model.real_start("body.I_pitch")
+    assert defaults.alpha0_deg == 15.0
+    pts = calibration.grid(defaults.unknowns)
+    assert len(pts) == len(calibration.I_PITCH_GRID) * len(calibration.ALPHA0_GRID_DEG)
+    assert defaults.unknowns in pts
 
 
 def test_subset_results_have_every_column_and_finite_values(subset):

@@ -51,7 +51,9 @@ class Defaults:
     def from_starts(cls, starts: Mapping[str, Value]) -> Defaults:
         return cls(tire_k=float(starts["tire.k"]), suspension_k=float(starts["suspension.k"]),
                    i_pitch=float(starts["body.I_pitch"]),
-                   alpha0_deg=math.degrees(float(starts["fork.alpha0"])),
+                   # rounded: radians -> degrees is not exact (15 would come back as
+                   # 15.000000000000002 and miss the calibration grid's 15)
+                   alpha0_deg=round(math.degrees(float(starts["fork.alpha0"])), 9),
                    parameters=dict(starts))
 
     def reference(self, group: str) -> tuple[float, float]:
