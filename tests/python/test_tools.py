@@ -4,6 +4,7 @@ model description read through the shared wrapper."""
 import numpy as np
 import pytest
 
+from escooter_tools import ride
 from escooter_tools.fmu import Model
 from escooter_tools.iso2631 import COMFORT_BANDS, magnitude
 
@@ -38,3 +39,35 @@ def test_model_reads_typed_start_values(fmu):
             assert got == {"speed": 4.0, "road.seed": 2, "tire.liftoff": True}
             inst.do_step(0.0, 0.5)
             assert inst.get(["distance"]) == [pytest.approx(2.0, rel=1e-12)]
+
+
+def test_ride_verdict_format_is_stable():
+    """tools/ride's printed verdict, character for character (users parse it)."""
+    end = {"time": 180.0, "distance": 1000.0, "feet.awz_rms": 2.72, "feet.awx_rms": 1.159,
+           "comfort.index": 2.956, "comfort.category": 5, "health.index": 2.72,
+           "health.zone": 0, "feet.vdv_z": 12.785, "feet.mtvv_z": 4.583, "feet.crest_z": 3.947}
+    res = {k: np.array([0.0, v]) for k, v in end.items()}
+    assert ride.verdict(res, 20.0) == "\n".join([
+        "e-scooter ride (ISO 2631-1 at the feet)",
+        "  distance               1000.0 m in 180.0 s",
+        "  speed                    20.0 km/h",
+        "  feet.awz_rms            2.720 m/s2",
+        "  feet.awx_rms            1.159 m/s2",
+        "  comfort.index           2.956 m/s2  -> 5: extremely uncomfortable",
+        "  health.index            2.720 m/s2  -> 0: below the caution zone",
+        "  feet.vdv_z             12.785 m/s1.75",
+        "  feet.mtvv_z             4.583 m/s2",
+        "  feet.crest_z            3.947",
+    ])
+
+
+def test_ride_writes_csv_and_plot(fmu, tmp_path, capsys):
+    assert ride.main(["--distance", "60", "--speed-kmh", "18", "--out", str(tmp_path),
+                      "--fmu", str(fmu)]) == 0
+    printed = capsys.readouterr().out
+    assert "comfort.index" in printed and "->" in printed
+    table = np.genfromtxt(tmp_path / "ride.csv", delimiter=",", names=True)
+    assert len(table) == 1201  # 12 s at 10 ms, both ends
+    assert table["distance"][-1] == pytest.approx(60.0, rel=1e-9)
+    png = (tmp_path / "ride.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 50_000
