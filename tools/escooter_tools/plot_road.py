@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Plot a road profile and its one-sided PSD against the ISO 8608 class boundaries.
 
 Reads a CSV written by the `road_profile` binary (`distance,height[,slope]`, or
@@ -8,9 +7,9 @@ angular spatial frequency Omega [rad/m] on log-log axes, with the ISO 8608 class
 Phi = phi0_class * (Omega / 1 rad/m)^-2 for AB, BC, CD, DE and EF.
 
 Examples:
-    tools/plot_road.py road.csv -o road.png
-    tools/plot_road.py -o bc.png --run --phi0 8e-6 --seed 3   # runs the CLI (cargo)
-    tools/plot_road.py ride.csv --speed 5.56 --method periodogram
+    tools/plot-road road.csv -o road.png
+    tools/plot-road -o bc.png --run --phi0 8e-6 --seed 3   # runs the CLI (cargo)
+    tools/plot-road ride.csv --speed 5.56 --method periodogram
 
 The PSD is normalised so that its integral over Omega is the variance of the profile: for the
 built-in road with the ISO amplitude convention it lies on Phi(Omega) = phi0*Omega^-2 inside
@@ -24,19 +23,18 @@ import sys
 import tempfile
 
 import numpy as np
+from numpy.typing import NDArray
 
-import matplotlib
+from .paths import ROOT
 
-matplotlib.use("Agg")  # headless: only files are written
-import matplotlib.pyplot as plt  # noqa: E402
+Array = NDArray[np.float64]
 
-# ISO 8608 class boundaries, phi0 in m^3 at Omega0 = 1 rad/m (SPEC section 2).
+# ISO 8608 class boundaries, phi0 in m^3 at Omega0 = 1 rad/m (docs/model.md#road).
 ISO_CLASS_BOUNDARIES = [("AB", 2e-6), ("BC", 8e-6), ("CD", 32e-6), ("DE", 128e-6), ("EF", 512e-6)]
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run_road_profile(road_args, binary):
+def run_road_profile(road_args: list[str], binary: str | None) -> str:
     """Runs road_profile with road_args into a temporary CSV and returns its path."""
     fd, path = tempfile.mkstemp(suffix=".csv", prefix="road_")
     os.close(fd)
@@ -46,14 +44,14 @@ def run_road_profile(road_args, binary):
         cmd = ["cargo", "run", "--quiet", "--release", "--bin", "road_profile", "--"]
     cmd += list(road_args) + ["--out", path]
     try:
-        subprocess.run(cmd, check=True, cwd=REPO)
+        subprocess.run(cmd, check=True, cwd=ROOT)
     except (OSError, subprocess.CalledProcessError) as e:
         os.unlink(path)
         sys.exit(f"plot_road: cannot run road_profile ({' '.join(cmd)}): {e}")
     return path
 
 
-def read_profile(path, speed):
+def read_profile(path: str, speed: float | None) -> tuple[Array, Array]:
     """Returns (distance [m], height [m]) from a road_profile CSV."""
     try:
         data = np.genfromtxt(path, delimiter=",", names=True)
@@ -67,7 +65,8 @@ def read_profile(path, speed):
         s = first
     elif names[0] == "time":
         if speed is None:
-            sys.exit("plot_road: a time,road_height CSV needs --speed <m/s> (distance = time*speed)")
+            sys.exit("plot_road: a time,road_height CSV needs --speed <m/s> "
+                     "(distance = time*speed)")
         s = first * speed
     else:
         sys.exit(f"plot_road: {path}: first column must be `distance` or `time`, not `{names[0]}`")
@@ -77,7 +76,7 @@ def read_profile(path, speed):
     return s, height
 
 
-def psd_periodogram(z, ds):
+def psd_periodogram(z: Array, ds: float) -> tuple[Array, Array]:
     """One-sided periodogram in angular frequency: sum(P)*dOmega = mean((z - mean)^2)."""
     m = len(z)
     x = np.fft.rfft(z - z.mean())
@@ -86,10 +85,10 @@ def psd_periodogram(z, ds):
     if m % 2 == 0:
         p[-1] /= 2.0  # the Nyquist bin has no mirror image
     omega = 2.0 * np.pi * np.fft.rfftfreq(m, ds)
-    return omega[1:], p[1:]
+    return np.asarray(omega[1:], dtype=float), np.asarray(p[1:], dtype=float)
 
 
-def psd_welch(z, ds, segment):
+def psd_welch(z: Array, ds: float, segment: int) -> tuple[Array, Array]:
     """Welch estimate (Hann window, 50 % overlap), normalised like psd_periodogram."""
     n = min(segment, len(z))
     w = np.hanning(n)
@@ -104,11 +103,17 @@ def psd_welch(z, ds, segment):
     if n % 2 == 0:
         p[-1] /= 2.0
     omega = 2.0 * np.pi * np.fft.rfftfreq(n, ds)
-    return omega[1:], p[1:]
+    return np.asarray(omega[1:], dtype=float), np.asarray(p[1:], dtype=float)
 
 
-def main():
+def main() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")  # headless: only files are written
+    import matplotlib.pyplot as plt
+
     ap = argparse.ArgumentParser(
+        prog="tools/plot-road",
         description=__doc__.split("\n\n")[0],
         epilog="Everything after --run is passed to road_profile (see road_profile --help); "
         "its --phi0 and --waviness also set the nominal line.",

@@ -1,0 +1,73 @@
+"""The package's own pieces that need no FMU run: the ISO 2631-1 weighting magnitudes and the
+model description read through the shared wrapper."""
+
+import numpy as np
+import pytest
+
+from escooter_tools import ride
+from escooter_tools.fmu import Model
+from escooter_tools.iso2631 import COMFORT_BANDS, magnitude
+
+# ISO 2631-1 Table 3 / ISO 8041-1 Annex B check values of |W| (docs/model.md#iso-weighting)
+WK = {1.0: 0.482, 2.0: 0.531, 4.0: 0.967, 6.3: 1.054, 8.0: 1.036, 16.0: 0.768}
+WD = {1.0: 1.011, 2.0: 0.890, 4.0: 0.512, 8.0: 0.253, 16.0: 0.125}
+
+
+@pytest.mark.parametrize("kind,table", [("Wk", WK), ("Wd", WD)])
+def test_weighting_magnitudes_match_the_standard(kind, table):
+    f = np.array(list(table))
+    got = magnitude(f, kind)
+    np.testing.assert_allclose(got, list(table.values()), rtol=0.02)
+
+
+def test_comfort_bands_are_annex_c():
+    assert [lo for _, lo, _ in COMFORT_BANDS] == [0.0, 0.315, 0.5, 0.8, 1.25, 2.0]
+    assert [hi for _, _, hi in COMFORT_BANDS][:-1] == [0.315, 0.63, 1.0, 1.6, 2.5]
+
+
+def test_model_reads_typed_start_values(fmu):
+    with Model(fmu) as model:
+        assert model.start("tire.liftoff") is True
+        assert isinstance(model.start("road.seed"), int)
+        assert model.real_start("body.I_pitch") > 0
+        params = model.starts("parameter")
+        assert "suspension.d" not in params  # a calculated parameter has no start value
+        assert set(model.names("input")) == {"road_height", "speed"}
+        with model.instantiate() as inst:
+            inst.initialize(stop_time=1.0, start_values={"speed": 4.0, "road.seed": 2})
+            got = inst.get_values(["speed", "road.seed", "tire.liftoff"])
+            assert got == {"speed": 4.0, "road.seed": 2, "tire.liftoff": True}
+            inst.do_step(0.0, 0.5)
+            assert inst.get(["distance"]) == [pytest.approx(2.0, rel=1e-12)]
+
+
+def test_ride_verdict_format_is_stable():
+    """tools/ride's printed verdict, character for character (users parse it)."""
+    end = {"time": 180.0, "distance": 1000.0, "feet.awz_rms": 2.72, "feet.awx_rms": 1.159,
+           "comfort.index": 2.956, "comfort.category": 5, "health.index": 2.72,
+           "health.zone": 0, "feet.vdv_z": 12.785, "feet.mtvv_z": 4.583, "feet.crest_z": 3.947}
+    res = {k: np.array([0.0, v]) for k, v in end.items()}
+    assert ride.verdict(res, 20.0) == "\n".join([
+        "e-scooter ride (ISO 2631-1 at the feet)",
+        "  distance               1000.0 m in 180.0 s",
+        "  speed                    20.0 km/h",
+        "  feet.awz_rms            2.720 m/s2",
+        "  feet.awx_rms            1.159 m/s2",
+        "  comfort.index           2.956 m/s2  -> 5: extremely uncomfortable",
+        "  health.index            2.720 m/s2  -> 0: below the caution zone",
+        "  feet.vdv_z             12.785 m/s1.75",
+        "  feet.mtvv_z             4.583 m/s2",
+        "  feet.crest_z            3.947",
+    ])
+
+
+def test_ride_writes_csv_and_plot(fmu, tmp_path, capsys):
+    assert ride.main(["--distance", "60", "--speed-kmh", "18", "--out", str(tmp_path),
+                      "--fmu", str(fmu)]) == 0
+    printed = capsys.readouterr().out
+    assert "comfort.index" in printed and "->" in printed
+    table = np.genfromtxt(tmp_path / "ride.csv", delimiter=",", names=True)
+    assert len(table) == 1201  # 12 s at 10 ms, both ends
+    assert table["distance"][-1] == pytest.approx(60.0, rel=1e-9)
+    png = (tmp_path / "ride.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 50_000
