@@ -1,0 +1,205 @@
+//! Golden rides: a handful of rides through the exported C functions, with every output read
+//! at every communication point and the exact bits hashed (SHA-256). The digests were
+//! recorded once; a change of any output bit in any of these rides fails here. Refactoring
+//! must leave them as they are; a deliberate change of the model must record them again.
+//!
+//! The outputs are named in a fixed list below, so that a new output does not change the
+//! digests of the old ones.
+
+mod common;
+
+use common::{vr, Fmu};
+use escooter::fmi2::abi::*;
+use escooter::fmi2::ffi::*;
+use sha2::{Digest, Sha256};
+
+/// Outputs hashed, with their base type, in a fixed order.
+const OUTPUTS: &[(&str, char)] = &[
+    ("feet.a_z", 'r'),
+    ("feet.a_x", 'r'),
+    ("seat.a_z", 'r'),
+    ("seat.a_x", 'r'),
+    ("hands.a_z", 'r'),
+    ("hands.a_x", 'r'),
+    ("feet.awz", 'r'),
+    ("feet.awx", 'r'),
+    ("feet.awz_rms", 'r'),
+    ("feet.awx_rms", 'r'),
+    ("feet.a_v", 'r'),
+    ("feet.vdv_z", 'r'),
+    ("feet.vdv_x", 'r'),
+    ("feet.mtvv_z", 'r'),
+    ("feet.mtvv_x", 'r'),
+    ("feet.crest_z", 'r'),
+    ("feet.crest_x", 'r'),
+    ("seat.awz", 'r'),
+    ("seat.awx", 'r'),
+    ("seat.awz_rms", 'r'),
+    ("seat.awx_rms", 'r'),
+    ("seat.a_v", 'r'),
+    ("seat.vdv_z", 'r'),
+    ("seat.vdv_x", 'r'),
+    ("seat.mtvv_z", 'r'),
+    ("seat.mtvv_x", 'r'),
+    ("seat.crest_z", 'r'),
+    ("seat.crest_x", 'r'),
+    ("comfort.index", 'r'),
+    ("comfort.category", 'i'),
+    ("health.index", 'r'),
+    ("health.zone", 'i'),
+    ("health.lower", 'r'),
+    ("health.upper", 'r'),
+    ("body.z", 'r'),
+    ("body.pitch", 'r'),
+    ("body.vz", 'r'),
+    ("body.pitch_rate", 'r'),
+    ("wheel_front.z", 'r'),
+    ("wheel_front.vz", 'r'),
+    ("tire.front_force", 'r'),
+    ("tire.rear_force", 'r'),
+    ("tire.front_contact", 'b'),
+    ("tire.rear_contact", 'b'),
+    ("suspension.force", 'r'),
+    ("fork.horizontal_force", 'r'),
+    ("distance", 'r'),
+    ("road.front", 'r'),
+    ("road.rear", 'r'),
+];
+
+/// Every output of [`OUTPUTS`], read in one call per base type, into the hash.
+fn absorb(f: &Fmu, hash: &mut Sha256) {
+    for &(name, kind) in OUTPUTS {
+        let r = vr(name);
+        match kind {
+            'r' => {
+                let mut v = f64::NAN;
+                assert_eq!(unsafe { fmi2GetReal(f.c, &r, 1, &mut v) }, fmi2OK, "{name}");
+                hash.update(v.to_bits().to_le_bytes());
+            }
+            'i' => {
+                let mut v = -1;
+                assert_eq!(
+                    unsafe { fmi2GetInteger(f.c, &r, 1, &mut v) },
+                    fmi2OK,
+                    "{name}"
+                );
+                hash.update(v.to_le_bytes());
+            }
+            _ => {
+                let mut v = -1;
+                assert_eq!(
+                    unsafe { fmi2GetBoolean(f.c, &r, 1, &mut v) },
+                    fmi2OK,
+                    "{name}"
+                );
+                hash.update(v.to_le_bytes());
+            }
+        }
+    }
+}
+
+fn hex(hash: Sha256) -> String {
+    hash.finalize().iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Runs `steps` communication steps of length `h` from 0, hashing the outputs after the
+/// initialisation and after each step; `before_step(f, t)` may set inputs at `t`.
+fn ride(f: &Fmu, h: f64, steps: usize, mut before_step: impl FnMut(&Fmu, f64)) -> String {
+    f.init(0.0, Some(h * steps as f64));
+    let mut hash = Sha256::new();
+    absorb(f, &mut hash);
+    for k in 0..steps {
+        let t = k as f64 * h;
+        before_step(f, t);
+        assert_eq!(f.step(t, h), fmi2OK, "{}", f.last_message());
+        absorb(f, &mut hash);
+    }
+    assert_eq!(unsafe { fmi2Terminate(f.c) }, fmi2OK);
+    hex(hash)
+}
+
+fn set(f: &Fmu, name: &str, value: f64) {
+    assert_eq!(f.set_real(name, value), fmi2OK, "{name}");
+}
+
+#[test]
+fn default_ab_road_20_s_at_1_ms() {
+    let f = Fmu::new("golden_ab");
+    let digest = ride(&f, 1e-3, 20_000, |_, _| {});
+    assert_eq!(
+        digest,
+        "e7fab9d4b4d0c125638074b4acfdbdd2755ef91df9b098d14237aa2326157511"
+    );
+}
+
+#[test]
+fn cd_road_with_lift_off_10_s_at_0_37_ms() {
+    let f = Fmu::new("golden_cd");
+    set(&f, "road.phi0", 32e-6);
+    assert_eq!(f.set_boolean("tire.liftoff", true), fmi2OK);
+    let digest = ride(&f, 0.37e-3, 27_027, |_, _| {});
+    assert_eq!(
+        digest,
+        "656f6c84251298c4c82839768ad7ec2aad839218532c809ba5ab7576d6413cc5"
+    );
+}
+
+#[test]
+fn bc_road_linear_tyre_one_20_s_step() {
+    let f = Fmu::new("golden_bc");
+    set(&f, "road.phi0", 8e-6);
+    assert_eq!(f.set_boolean("tire.liftoff", false), fmi2OK);
+    let digest = ride(&f, 20.0, 1, |_, _| {});
+    assert_eq!(
+        digest,
+        "169a43150b1c243c8244deb796b74965a579a88bd63d985dc6425ad7f05f0524"
+    );
+}
+
+#[test]
+fn external_road_with_input_derivatives_and_varying_speed() {
+    let f = Fmu::new("golden_external");
+    set(&f, "road.phi0", 0.0);
+    let (height, speed) = (vr("road_height"), vr("speed"));
+    let order = 1;
+    let digest = ride(&f, 5e-3, 2_000, |f, t| {
+        // A 3 Hz bump train on a ride accelerating from 3 to 8 m/s and back.
+        let (w, a) = (2.0 * std::f64::consts::PI * 3.0, 0.004);
+        let v = 5.5 - 2.5 * (0.3 * t).cos();
+        let (y, dy) = (a * (w * t).sin(), a * w * (w * t).cos());
+        let dv = 2.5 * 0.3 * (0.3 * t).sin();
+        assert_eq!(unsafe { fmi2SetReal(f.c, &height, 1, &y) }, fmi2OK);
+        assert_eq!(unsafe { fmi2SetReal(f.c, &speed, 1, &v) }, fmi2OK);
+        assert_eq!(
+            unsafe { fmi2SetRealInputDerivatives(f.c, &height, 1, &order, &dy) },
+            fmi2OK
+        );
+        assert_eq!(
+            unsafe { fmi2SetRealInputDerivatives(f.c, &speed, 1, &order, &dv) },
+            fmi2OK
+        );
+    });
+    assert_eq!(
+        digest,
+        "dfd69fb8c6b041537087169a44c87292fcb80748f8ca328819064a0fb84a13de"
+    );
+}
+
+#[test]
+fn non_default_parameters_bc_road_10_s_at_5_ms() {
+    let f = Fmu::new("golden_params");
+    set(&f, "road.phi0", 8e-6);
+    set(&f, "seat.x", -0.1);
+    set(&f, "seat.z", 0.8);
+    set(&f, "hands.x", 0.5);
+    set(&f, "hands.z", 1.1);
+    set(&f, "tire.k", 2.0e5);
+    set(&f, "solver.step", 1e-3);
+    assert_eq!(f.set_integer("health.equation", 2), fmi2OK);
+    assert_eq!(f.set_integer("road.seed", 7), fmi2OK);
+    let digest = ride(&f, 5e-3, 2_000, |_, _| {});
+    assert_eq!(
+        digest,
+        "cd80e66ce9d77bd33debba63715923a030ca0f153362907cad6b4abafda515c1"
+    );
+}
