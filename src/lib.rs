@@ -1,8 +1,19 @@
 //! escooter: ride-vibration model of an electric kick-scooter (Cano-Moreno et al., 2021),
 //! shipped as an FMI 2.0 Co-Simulation FMU.
 //!
-//! [`model`] is the physics in pure Rust (no FFI, no `unsafe`); [`fmi2`] is the thin FMI 2.0
-//! plumbing that exposes it through the C ABI.
+//! Three layers, each using only the ones below it: `fmi2 -> model -> kernel`.
+//!
+//! - [`fmi2`]: the FMI 2.0 plumbing. The exported C functions, the one guard every call passes
+//!   through, the state machine, and the variable table that drives modelDescription.xml,
+//!   get/set by value reference, the documentation page and the GUID. All `unsafe` of the C
+//!   ABI lives here.
+//! - [`model`]: the physics in pure Rust (no FFI, no `unsafe`): parameters and their limits,
+//!   the linear dynamics per tyre contact mode, its exact discretisation, the ISO 8608 road,
+//!   the ISO 2631-1 evaluation, and the step driver. It owns the state layout the kernels
+//!   work on and the cache of step matrices.
+//! - [`kernel`]: the hot loop over plain fixed-size arrays (a block lower triangular step on a
+//!   padded state, linear outputs of it) in a portable and an AVX2 build with identical bits.
+//!   It knows nothing of the model.
 #![warn(missing_docs)]
 
 pub mod fmi2;

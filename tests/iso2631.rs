@@ -1,5 +1,6 @@
-//! ISO 2631-1 evaluation (SPEC §3): weightings against the check values, analytically and in
-//! the time domain through the exact discretisation; metrics of known signals; verdicts.
+//! ISO 2631-1 evaluation (`docs/model.md#iso-weighting`, `docs/model.md#iso-metrics`): weightings
+//! against the check values, analytically and in the time domain through the exact discretisation;
+//! metrics of known signals; verdicts.
 
 use escooter::model::discretize::discretize;
 use escooter::model::iso2631::{
@@ -11,7 +12,7 @@ use escooter::model::weighting::{magnitude, state_space, Weighting};
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::{FRAC_1_SQRT_2, PI, SQRT_2};
 
-/// SPEC §3 check values |H| (ISO 2631-1 Table 3 / ISO 8041-1 Annex B).
+/// Check values (`docs/model.md#iso-weighting`) |H| (ISO 2631-1 Table 3 / ISO 8041-1 Annex B).
 const CHECKS: [(Weighting, f64, f64); 11] = [
     (Weighting::Wk, 1.0, 0.482),
     (Weighting::Wk, 2.0, 0.531),

@@ -1,5 +1,5 @@
-//! SPEC §4 accuracy claim: with `tire.liftoff = false`, over one full road period, the
-//! time-domain `feet.a_v`, `feet.awz_rms` and `feet.awx_rms` are within 2 % of the
+//! Accuracy claim of `docs/model.md#numerics`: with `tire.liftoff = false`, over one full road
+//! period, the time-domain `feet.a_v`, `feet.awz_rms` and `feet.awx_rms` are within 2 % of the
 //! frequency-domain values `sqrt(sum_i A_i^2 |H_i|^2 / 2)` of `model::frequency`.
 //!
 //! Run with `cargo test --release --test iso_frequency_domain -- --nocapture` for the numbers.

@@ -223,7 +223,7 @@ fn spec_names_are_all_there() {
         health.index health.zone body.z body.pitch wheel_front.z tire.front_force tire.rear_force \
         tire.front_contact tire.rear_contact fork.horizontal_force distance road.front road.rear";
     for n in spec.split_whitespace() {
-        assert!(names.contains(n), "SPEC variable {n} is missing");
+        assert!(names.contains(n), "documented variable {n} is missing");
     }
     assert!(p.categories.contains(&"logStatusError".to_string()));
 }

@@ -37,7 +37,7 @@ fn declared_dependencies_are_the_observed_ones() {
         assert_eq!(f.set_real(input, value + 0.01), fmi2OK);
         let after = outputs(&f);
         for ((v, b), a) in outs.iter().zip(&before).zip(&after) {
-            let declared = direct_dependencies(v).contains(&input);
+            let declared = direct_dependencies(v).any(|d| d.name == input);
             // Boolean contact flags only change when a force crosses zero: not observable here.
             if v.kind == Kind::Boolean {
                 assert!(declared || a == b, "{} changed with {input}", v.name);

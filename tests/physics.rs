@@ -1,6 +1,7 @@
-//! Numerics of the ride model against independent results: the SPEC §1 equations written out
-//! here, the frequency-domain steady state (`model::frequency`), exact road replay, a fine RK4
-//! reference through lift-off, step-size independence (SPEC §4) and static equilibrium.
+//! Numerics of the ride model against independent results: the `docs/model.md#mechanics` equations
+//! written out here, the frequency-domain steady state (`model::frequency`), exact road replay, a
+//! fine RK4 reference through lift-off, step-size independence (`docs/model.md#numerics`) and
+//! static equilibrium.
 //!
 //! Run with `cargo test --release --test physics -- --nocapture` to see the measured errors.
 
@@ -82,12 +83,14 @@ fn aggregates(o: &Outputs) -> Vec<(&'static str, f64)> {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Frequency-domain model against the SPEC §1 equations and the analytic ISO weightings.
+// Frequency-domain model against the `docs/model.md#mechanics` equations and the analytic ISO
+// weightings.
 // ---------------------------------------------------------------------------------------------
 
-/// Complex steady state `q` of SPEC §1 written out directly (not from `dynamics.rs`): the
-/// 3x3 system `-w^2 M q = Q(q, jw q, u, jw u)` for road amplitudes `u`.
-/// SPEC §1 mass matrix, written from the SPEC independently of `src/model`.
+/// Complex steady state `q` of `docs/model.md#mechanics` written out directly (not from
+/// `dynamics.rs`): the 3x3 system `-w^2 M q = Q(q, jw q, u, jw u)` for road amplitudes `u`. The
+/// mass matrix of `docs/model.md#mechanics`, written from the documentation independently of
+/// `src/model`.
 fn spec_mass_matrix(p: &Params) -> Matrix3<f64> {
     let (m, mt) = (p.frame_mass + p.rider_mass, p.tire_mass);
     let lb = p.wheelbase / 2.0 + p.x_cg;
@@ -156,7 +159,10 @@ fn frequency_model_matches_spec_equations_and_weightings() {
         for (name, got, want) in pairs {
             let e = (got - want).norm() / want.norm();
             worst_mech = worst_mech.max(e);
-            assert!(e < 1e-9, "{f} Hz {name}: {got} vs SPEC {want} (rel {e:e})");
+            assert!(
+                e < 1e-9,
+                "{f} Hz {name}: {got} vs documented {want} (rel {e:e})"
+            );
         }
         // Weighted channels: filter states of the coupled system vs analytic H(f) * a(f).
         let weighted = [
@@ -170,7 +176,7 @@ fn frequency_model_matches_spec_equations_and_weightings() {
         }
     }
     eprintln!(
-        "frequency model vs SPEC §1 equations: worst rel error {worst_mech:.2e}; \
+        "frequency model vs docs/model.md#mechanics equations: worst rel error {worst_mech:.2e}; \
          weighted channels vs analytic weighting: {worst_w:.2e}"
     );
 }
@@ -483,8 +489,8 @@ fn ride_bump_with(liftoff: bool, dt: f64, duration: f64, step: f64) -> BumpRide 
     ride
 }
 
-/// Independent reference: SPEC §1 with `max(0, F_c)`, integrated by RK4 at a tiny step, with the
-/// same piecewise-linear front input and the rear input delayed by wheelbase / v.
+/// Independent reference: `docs/model.md#mechanics` with `max(0, F_c)`, integrated by RK4 at a tiny
+/// step, with the same piecewise-linear front input and the rear input delayed by wheelbase / v.
 fn reference_bump(dt: f64, duration: f64, sub: usize) -> Vec<[f64; 5]> {
     let p = Params::default();
     let v = 20.0 / 3.6;
@@ -644,7 +650,7 @@ fn vs_reference(ride: &BumpRide, reference: &[[f64; 5]]) -> Vec<(&'static str, f
 }
 
 // ---------------------------------------------------------------------------------------------
-// e. Step-size independence (SPEC §4).
+// e. Step-size independence (`docs/model.md#numerics`).
 // ---------------------------------------------------------------------------------------------
 
 /// Outputs at every communication point of a constant-speed ride with step `dt`, as
@@ -776,7 +782,8 @@ fn linear_model_off_grid_steps_agree_tightly() {
             "linear model, communication step {label} vs 1 ms: worst instantaneous {ei:.2e} of \
              r.m.s. ({ni}), worst accumulated {ea:.2e} relative ({na})"
         );
-        // SPEC asks 0.1 %; the cubic Hermite road error, O(step^4), is ~1e-6 at the 2 ms grid.
+        // The documented accuracy is 0.1 % (`docs/model.md#numerics`); the cubic Hermite road
+        // error, O(step^4), is ~1e-6 at the 2 ms grid.
         assert!(ei < 1e-5 && ea < 1e-5, "{label}: {ni} {ei}, {na} {ea}");
     }
 }
@@ -837,7 +844,7 @@ fn standing_still_on_a_rough_road_nothing_moves() {
 
 #[test]
 fn static_equilibrium_matches_spec() {
-    // At w = 0 the SPEC equations give the static deflection; the simulator starts there.
+    // At w = 0 the documented equations give the static deflection; the simulator starts there.
     let mut p = Params::default();
     p.road.phi0 = 16e-6;
     let road = RoadProfile::new(&p.road).unwrap();
@@ -851,6 +858,6 @@ fn static_equilibrium_matches_spec() {
     let e = (0..3)
         .map(|i| (x[i] - q[i].re).abs() / q[i].norm().max(1e-3))
         .fold(0.0, f64::max);
-    eprintln!("initial state vs SPEC static equilibrium: rel error {e:.2e}");
+    eprintln!("initial state vs documented static equilibrium: rel error {e:.2e}");
     assert!(e < 1e-10);
 }

@@ -1,5 +1,5 @@
-//! Integration tests of the built-in ISO 8608 road (SPEC §2) against independent results:
-//! the pinned harmonic grid, a reference implementation of the phase generator, the direct
+//! Integration tests of the built-in ISO 8608 road (`docs/model.md#road`) against independent
+//! results: the pinned harmonic grid, a reference implementation of the phase generator, the direct
 //! harmonic sum, and an FFT periodogram computed here.
 
 use std::f64::consts::{PI, TAU};
@@ -146,7 +146,7 @@ fn grid_ends_are_inclusive_and_exclusive_off_grid() {
 
 /// Reference values from an independent Python implementation of PCG32 (rand_core 0.6
 /// `seed_from_u64`), ChaCha20 (checked against the published all-zero-key keystream), the phase
-/// formula of SPEC §2 and an exactly rounded (`math.fsum`) harmonic sum.
+/// formula of `docs/model.md#road-amplitude` and an exactly rounded (`math.fsum`) harmonic sum.
 #[test]
 fn seed_1_is_pinned() {
     let road = default_road();

@@ -1,5 +1,5 @@
-//! `road_profile`: writes the built-in ISO 8608 road of the escooter FMU (SPEC §2) as CSV,
-//! either against distance or, with `--speed`, as an fmpy input signal against time.
+//! `road_profile`: writes the built-in ISO 8608 road of the escooter FMU (`docs/model.md#road`) as
+//! CSV, either against distance or, with `--speed`, as an fmpy input signal against time.
 
 use std::fs::File;
 use std::io::{self, BufWriter, Write};
@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use escooter::model::road::{AmplitudeConvention, RoadParams, RoadProfile};
 
 const HELP: &str = "\
-road_profile: write the escooter FMU's built-in ISO 8608 road (SPEC section 2) as CSV.
+road_profile: write the escooter FMU's built-in ISO 8608 road (docs/model.md#road) as CSV.
 
 USAGE:
     road_profile [OPTIONS]

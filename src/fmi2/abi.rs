@@ -47,6 +47,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    // SAFETY: the caller keeps this function's FMI 2.0 contract (valid or null
+    // pointers, strings NUL-terminated); `contained` catches any panic.
     contained(std::ptr::null_mut(), || unsafe {
         calls::instantiate(name, fmu_type, guid, functions, logging_on)
     })
@@ -54,6 +56,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    // SAFETY: the caller keeps this function's FMI 2.0 contract (valid or null
+    // pointers, strings NUL-terminated); `contained` catches any panic.
     contained((), || unsafe { free_instance(c) })
 }
 
@@ -64,9 +68,14 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    with_instance(c, Call::SetDebugLogging, "fmi2SetDebugLogging", |i| {
-        set_debug_logging(i, on, n, categories)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `categories` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::SetDebugLogging, "fmi2SetDebugLogging", |i| {
+            set_debug_logging(i, on, n, categories)
+        })
+    }
 }
 
 #[no_mangle]
@@ -78,39 +87,55 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_defined: fmi2Boolean,
     stop: fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Call::SetupExperiment, "fmi2SetupExperiment", |i| {
-        setup_experiment(i, tolerance_defined, tolerance, start, stop_defined, stop)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate (the FMI 2.0 contract);
+    // `with_instance` checks it before use.
+    unsafe {
+        with_instance(c, Call::SetupExperiment, "fmi2SetupExperiment", |i| {
+            setup_experiment(i, tolerance_defined, tolerance, start, stop_defined, stop)
+        })
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    with_instance(
-        c,
-        Call::EnterInitializationMode,
-        "fmi2EnterInitializationMode",
-        |i| i.enter_initialization(),
-    )
+    // SAFETY: `c` is null or from fmi2Instantiate (the FMI 2.0 contract);
+    // `with_instance` checks it before use.
+    unsafe {
+        with_instance(
+            c,
+            Call::EnterInitializationMode,
+            "fmi2EnterInitializationMode",
+            |i| i.enter_initialization(),
+        )
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    with_instance(
-        c,
-        Call::ExitInitializationMode,
-        "fmi2ExitInitializationMode",
-        |i| i.exit_initialization(),
-    )
+    // SAFETY: `c` is null or from fmi2Instantiate (the FMI 2.0 contract);
+    // `with_instance` checks it before use.
+    unsafe {
+        with_instance(
+            c,
+            Call::ExitInitializationMode,
+            "fmi2ExitInitializationMode",
+            |i| i.exit_initialization(),
+        )
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    with_instance(c, Call::Terminate, "fmi2Terminate", |i| i.terminate())
+    // SAFETY: `c` is null or from fmi2Instantiate (the FMI 2.0 contract);
+    // `with_instance` checks it before use.
+    unsafe { with_instance(c, Call::Terminate, "fmi2Terminate", |i| i.terminate()) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    with_instance(c, Call::Reset, "fmi2Reset", |i| i.reset())
+    // SAFETY: `c` is null or from fmi2Instantiate (the FMI 2.0 contract);
+    // `with_instance` checks it before use.
+    unsafe { with_instance(c, Call::Reset, "fmi2Reset", |i| i.reset()) }
 }
 
 #[no_mangle]
@@ -120,9 +145,14 @@ pub unsafe extern "C" fn fmi2GetReal(
     n: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Call::Get, "fmi2GetReal", |i| {
-        get(i, Kind::Real, vr, n, value, real)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe {
+        with_instance(c, Call::Get, "fmi2GetReal", |i| {
+            get(i, Kind::Real, vr, n, value, real)
+        })
+    }
 }
 
 #[no_mangle]
@@ -132,9 +162,14 @@ pub unsafe extern "C" fn fmi2GetInteger(
     n: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, Call::Get, "fmi2GetInteger", |i| {
-        get(i, Kind::Integer, vr, n, value, integer)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe {
+        with_instance(c, Call::Get, "fmi2GetInteger", |i| {
+            get(i, Kind::Integer, vr, n, value, integer)
+        })
+    }
 }
 
 #[no_mangle]
@@ -144,9 +179,14 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     n: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Call::Get, "fmi2GetBoolean", |i| {
-        get(i, Kind::Boolean, vr, n, value, boolean)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe {
+        with_instance(c, Call::Get, "fmi2GetBoolean", |i| {
+            get(i, Kind::Boolean, vr, n, value, boolean)
+        })
+    }
 }
 
 #[no_mangle]
@@ -156,7 +196,10 @@ pub unsafe extern "C" fn fmi2GetString(
     n: usize,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    with_instance(c, Call::Get, "fmi2GetString", |_| strings(vr, n))
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `_value` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe { with_instance(c, Call::Get, "fmi2GetString", |_| strings(vr, n)) }
 }
 
 #[no_mangle]
@@ -166,9 +209,14 @@ pub unsafe extern "C" fn fmi2SetReal(
     n: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Call::SetInput, "fmi2SetReal", |i| {
-        set(i, Kind::Real, vr, n, value, Value::Real)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe {
+        with_instance(c, Call::SetInput, "fmi2SetReal", |i| {
+            set(i, Kind::Real, vr, n, value, Value::Real)
+        })
+    }
 }
 
 #[no_mangle]
@@ -178,9 +226,14 @@ pub unsafe extern "C" fn fmi2SetInteger(
     n: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, Call::SetInput, "fmi2SetInteger", |i| {
-        set(i, Kind::Integer, vr, n, value, Value::Integer)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe {
+        with_instance(c, Call::SetInput, "fmi2SetInteger", |i| {
+            set(i, Kind::Integer, vr, n, value, Value::Integer)
+        })
+    }
 }
 
 #[no_mangle]
@@ -190,11 +243,16 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     n: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Call::SetInput, "fmi2SetBoolean", |i| {
-        set(i, Kind::Boolean, vr, n, value, |b| {
-            Value::Boolean(b != fmi2False)
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe {
+        with_instance(c, Call::SetInput, "fmi2SetBoolean", |i| {
+            set(i, Kind::Boolean, vr, n, value, |b| {
+                Value::Boolean(b != fmi2False)
+            })
         })
-    })
+    }
 }
 
 #[no_mangle]
@@ -204,21 +262,33 @@ pub unsafe extern "C" fn fmi2SetString(
     n: usize,
     _value: *const fmi2String,
 ) -> fmi2Status {
-    with_instance(c, Call::SetInput, "fmi2SetString", |_| strings(vr, n))
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `_value` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe { with_instance(c, Call::SetInput, "fmi2SetString", |_| strings(vr, n)) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Call::FmuState, "fmi2GetFMUstate", |i| {
-        get_state(i, state)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `state` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::FmuState, "fmi2GetFMUstate", |i| {
+            get_state(i, state)
+        })
+    }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, Call::FmuState, "fmi2SetFMUstate", |i| {
-        set_state(i, state)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate (the FMI 2.0 contract);
+    // `with_instance` checks it before use.
+    unsafe {
+        with_instance(c, Call::FmuState, "fmi2SetFMUstate", |i| {
+            set_state(i, state)
+        })
+    }
 }
 
 #[no_mangle]
@@ -226,7 +296,10 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, Call::FmuState, "fmi2FreeFMUstate", |_| free_state(state))
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `state` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe { with_instance(c, Call::FmuState, "fmi2FreeFMUstate", |_| free_state(state)) }
 }
 
 #[no_mangle]
@@ -235,9 +308,14 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with_instance(c, Call::FmuState, "fmi2SerializedFMUstateSize", |_| {
-        serialized_size(state, size)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `size` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::FmuState, "fmi2SerializedFMUstateSize", |_| {
+            serialized_size(state, size)
+        })
+    }
 }
 
 #[no_mangle]
@@ -247,9 +325,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with_instance(c, Call::FmuState, "fmi2SerializeFMUstate", |_| {
-        serialize_state(state, bytes, size)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `bytes` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::FmuState, "fmi2SerializeFMUstate", |_| {
+            serialize_state(state, bytes, size)
+        })
+    }
 }
 
 #[no_mangle]
@@ -259,9 +342,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance(c, Call::FmuState, "fmi2DeSerializeFMUstate", |_| {
-        deserialize_state(bytes, size, state)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `bytes`, `state` as the FMI
+    // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
+    // its pointers.
+    unsafe {
+        with_instance(c, Call::FmuState, "fmi2DeSerializeFMUstate", |_| {
+            deserialize_state(bytes, size, state)
+        })
+    }
 }
 
 #[no_mangle]
@@ -274,12 +362,17 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(
-        c,
-        Call::DirectionalDerivative,
-        "fmi2GetDirectionalDerivative",
-        |_| unsupported("fmi2GetDirectionalDerivative"),
-    )
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `_unknowns`, `_knowns`,
+    // `_dv_known`, `_dv_unknown` as the FMI 2.0 standard defines them for this call;
+    // `with_instance` checks `c` and each callee checks its pointers.
+    unsafe {
+        with_instance(
+            c,
+            Call::DirectionalDerivative,
+            "fmi2GetDirectionalDerivative",
+            |_| unsupported("fmi2GetDirectionalDerivative"),
+        )
+    }
 }
 
 #[no_mangle]
@@ -290,12 +383,17 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    with_instance(
-        c,
-        Call::SetRealInputDerivatives,
-        "fmi2SetRealInputDerivatives",
-        |i| set_input_derivatives(i, vr, n, order, value),
-    )
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `order`, `value` as
+    // the FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each callee
+    // checks its pointers.
+    unsafe {
+        with_instance(
+            c,
+            Call::SetRealInputDerivatives,
+            "fmi2SetRealInputDerivatives",
+            |i| set_input_derivatives(i, vr, n, order, value),
+        )
+    }
 }
 
 #[no_mangle]
@@ -306,12 +404,17 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(
-        c,
-        Call::GetRealOutputDerivatives,
-        "fmi2GetRealOutputDerivatives",
-        |_| unsupported("output derivatives (maxOutputDerivativeOrder = 0)"),
-    )
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `_vr`, `_order`, `_value`
+    // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+    // callee checks its pointers.
+    unsafe {
+        with_instance(
+            c,
+            Call::GetRealOutputDerivatives,
+            "fmi2GetRealOutputDerivatives",
+            |_| unsupported("output derivatives (maxOutputDerivativeOrder = 0)"),
+        )
+    }
 }
 
 #[no_mangle]
@@ -321,14 +424,20 @@ pub unsafe extern "C" fn fmi2DoStep(
     step: fmi2Real,
     _no_set_prior: fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Call::DoStep, "fmi2DoStep", |i| do_step(i, current, step))
+    // SAFETY: `c` is null or from fmi2Instantiate (the FMI 2.0 contract);
+    // `with_instance` checks it before use.
+    unsafe { with_instance(c, Call::DoStep, "fmi2DoStep", |i| do_step(i, current, step)) }
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    with_instance(c, Call::CancelStep, "fmi2CancelStep", |_| {
-        unsupported("fmi2CancelStep (steps are synchronous)")
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate (the FMI 2.0 contract);
+    // `with_instance` checks it before use.
+    unsafe {
+        with_instance(c, Call::CancelStep, "fmi2CancelStep", |_| {
+            unsupported("fmi2CancelStep (steps are synchronous)")
+        })
+    }
 }
 
 #[no_mangle]
@@ -337,9 +446,14 @@ pub unsafe extern "C" fn fmi2GetStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    with_instance(c, Call::Status, "fmi2GetStatus", |_| {
-        status(value, (kind == fmi2DoStepStatus).then_some(fmi2OK), kind)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::Status, "fmi2GetStatus", |_| {
+            status(value, (kind == fmi2DoStepStatus).then_some(fmi2OK), kind)
+        })
+    }
 }
 
 #[no_mangle]
@@ -348,13 +462,18 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, Call::Status, "fmi2GetRealStatus", |i| {
-        status(
-            value,
-            (kind == fmi2LastSuccessfulTime).then(|| i.time()),
-            kind,
-        )
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::Status, "fmi2GetRealStatus", |i| {
+            status(
+                value,
+                (kind == fmi2LastSuccessfulTime).then(|| i.time()),
+                kind,
+            )
+        })
+    }
 }
 
 #[no_mangle]
@@ -363,9 +482,14 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    with_instance(c, Call::Status, "fmi2GetIntegerStatus", |_| {
-        status(value, None, kind)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::Status, "fmi2GetIntegerStatus", |_| {
+            status(value, None, kind)
+        })
+    }
 }
 
 #[no_mangle]
@@ -374,9 +498,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, Call::Status, "fmi2GetBooleanStatus", |_| {
-        status(value, (kind == fmi2Terminated).then_some(fmi2False), kind)
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::Status, "fmi2GetBooleanStatus", |_| {
+            status(value, (kind == fmi2Terminated).then_some(fmi2False), kind)
+        })
+    }
 }
 
 #[no_mangle]
@@ -385,11 +514,16 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    with_instance(c, Call::Status, "fmi2GetStringStatus", |_| {
-        status(
-            value,
-            (kind == fmi2PendingStatus).then_some(c"".as_ptr()),
-            kind,
-        )
-    })
+    // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
+    // standard defines them for this call; `with_instance` checks `c` and each callee checks its
+    // pointers.
+    unsafe {
+        with_instance(c, Call::Status, "fmi2GetStringStatus", |_| {
+            status(
+                value,
+                (kind == fmi2PendingStatus).then_some(c"".as_ptr()),
+                kind,
+            )
+        })
+    }
 }

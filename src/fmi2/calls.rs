@@ -29,7 +29,8 @@ pub unsafe fn string_arg<'a>(s: fmi2String) -> Option<&'a str> {
     if s.is_null() {
         None
     } else {
-        CStr::from_ptr(s).to_str().ok()
+        // SAFETY: non-null and NUL-terminated (the caller's contract).
+        unsafe { CStr::from_ptr(s) }.to_str().ok()
     }
 }
 
@@ -44,10 +45,12 @@ pub unsafe fn instantiate(
     functions: *const fmi2CallbackFunctions,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let Some(functions) = functions.as_ref() else {
+    // SAFETY: `functions` is null or points to the master's callback struct (FMI 2.0).
+    let Some(functions) = (unsafe { functions.as_ref() }) else {
         return std::ptr::null_mut();
     };
-    let given_name = string_arg(name).unwrap_or("");
+    // SAFETY: `name` is null or a NUL-terminated string (FMI 2.0).
+    let given_name = unsafe { string_arg(name) }.unwrap_or("");
     let logger = Logger::new(
         functions.logger,
         functions.componentEnvironment,
@@ -70,7 +73,8 @@ pub unsafe fn instantiate(
             "fmuType {fmu_type} is not supported: this FMU is Co-Simulation only (fmi2CoSimulation = 1)"
         ));
     }
-    match string_arg(fmu_guid) {
+    // SAFETY: `fmu_guid` is null or a NUL-terminated string (FMI 2.0).
+    match unsafe { string_arg(fmu_guid) } {
         Some(g) if g == guid() => {}
         g => {
             return refuse(format!(
@@ -94,11 +98,13 @@ pub unsafe fn set_debug_logging(
     n: usize,
     categories: *const fmi2String,
 ) -> CallResult {
-    let cats = slice(categories, n, "categories")?;
+    // SAFETY: `categories` holds `n` strings when not null (the caller's contract).
+    let cats = unsafe { slice(categories, n, "categories") }?;
     let names = cats
         .iter()
         .map(|&c| {
-            string_arg(c)
+            // SAFETY: each category is null or a NUL-terminated string (FMI 2.0).
+            unsafe { string_arg(c) }
                 .map(str::to_string)
                 .ok_or_else(|| Failure::error("a category name is NULL or not UTF-8"))
         })
@@ -135,8 +141,8 @@ pub unsafe fn get<T>(
     out: *mut T,
     convert: fn(Value) -> T,
 ) -> CallResult {
-    let vrs = slice(vr, n, "vr")?;
-    let out = slice_mut(out, n, "value")?;
+    // SAFETY: `vr` and `out` hold `n` elements when not null (the caller's contract).
+    let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(out, n, "value")?) };
     for (o, &r) in out.iter_mut().zip(vrs) {
         *o = convert(i.get(kind, r)?);
     }
@@ -155,8 +161,8 @@ pub unsafe fn set<T: Copy>(
     values: *const T,
     convert: fn(T) -> Value,
 ) -> CallResult {
-    let vrs = slice(vr, n, "vr")?;
-    let values = slice(values, n, "value")?;
+    // SAFETY: `vr` and `values` hold `n` elements when not null (the caller's contract).
+    let (vrs, values) = unsafe { (slice(vr, n, "vr")?, slice(values, n, "value")?) };
     let mut status = fmi2OK;
     for (&r, &v) in vrs.iter().zip(values) {
         status = worst(status, i.set(kind, r, convert(v))?);
@@ -169,7 +175,8 @@ pub unsafe fn set<T: Copy>(
 /// # Safety
 /// `vr` must hold `n` elements when not null.
 pub unsafe fn strings(vr: *const fmi2ValueReference, n: usize) -> CallResult {
-    match slice(vr, n, "vr")?.first() {
+    // SAFETY: `vr` holds `n` elements when not null (the caller's contract).
+    match unsafe { slice(vr, n, "vr") }?.first() {
         None => Ok(fmi2OK),
         Some(r) => Err(Failure::error(format!(
             "no String variable has value reference {r}"
@@ -188,9 +195,14 @@ pub unsafe fn set_input_derivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> CallResult {
-    let vrs = slice(vr, n, "vr")?;
-    let orders = slice(order, n, "order")?;
-    let values = slice(value, n, "value")?;
+    // SAFETY: the arrays hold `n` elements when not null (the caller's contract).
+    let (vrs, orders, values) = unsafe {
+        (
+            slice(vr, n, "vr")?,
+            slice(order, n, "order")?,
+            slice(value, n, "value")?,
+        )
+    };
     for k in 0..n {
         i.set_input_derivative(vrs[k], orders[k], values[k])?;
     }
@@ -207,9 +219,11 @@ pub fn do_step(i: &mut Instance, current: f64, step: f64) -> CallResult {
 /// # Safety
 /// `state` must be a valid pointer to a state slot.
 pub unsafe fn get_state(i: &mut Instance, state: *mut fmi2FMUstate) -> CallResult {
-    let slot = out(state, "FMUstate pointer")?;
+    // SAFETY: `state` is a valid slot pointer (the caller's contract).
+    let slot = unsafe { out(state, "FMUstate pointer") }?;
     let snapshot = i.snapshot();
-    store(slot, snapshot)
+    // SAFETY: the slot holds null or a state the master got from this FMU (FMI 2.0).
+    unsafe { store(slot, snapshot) }
 }
 
 /// fmi2SetFMUstate.
@@ -217,7 +231,8 @@ pub unsafe fn get_state(i: &mut Instance, state: *mut fmi2FMUstate) -> CallResul
 /// # Safety
 /// `state` must be null or a state from fmi2GetFMUstate.
 pub unsafe fn set_state(i: &mut Instance, state: fmi2FMUstate) -> CallResult {
-    let b = state_box(state)
+    // SAFETY: `state` is null or a state from fmi2GetFMUstate (the caller's contract).
+    let b = unsafe { state_box(state) }
         .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
     i.restore(&b.snapshot);
     Ok(fmi2OK)
@@ -228,14 +243,18 @@ pub unsafe fn set_state(i: &mut Instance, state: fmi2FMUstate) -> CallResult {
 /// # Safety
 /// `state` must be a valid pointer to a state slot.
 pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
-    let slot = out(state, "FMUstate pointer")?;
+    // SAFETY: `state` is a valid slot pointer (the caller's contract).
+    let slot = unsafe { out(state, "FMUstate pointer") }?;
     if slot.is_null() {
         return Ok(fmi2OK);
     }
-    let b =
-        state_box(*slot).ok_or_else(|| Failure::error("FMUstate is not a state of this FMU"))?;
+    // SAFETY: a non-null slot holds a state the master got from this FMU (FMI 2.0).
+    let b = unsafe { state_box(*slot) }
+        .ok_or_else(|| Failure::error("FMUstate is not a state of this FMU"))?;
     b.magic = 0;
-    drop(Box::from_raw(b as *mut StateBox));
+    // SAFETY: `b` came from `Box::into_raw` in `store` and is freed once: its magic is
+    // cleared and the master's slot set to null.
+    drop(unsafe { Box::from_raw(b as *mut StateBox) });
     *slot = std::ptr::null_mut();
     Ok(fmi2OK)
 }
@@ -245,9 +264,11 @@ pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
 /// # Safety
 /// `size` must be a valid pointer; `state` null or a state from this FMU.
 pub unsafe fn serialized_size(state: fmi2FMUstate, size: *mut usize) -> CallResult {
-    let b = state_box(state)
+    // SAFETY: `state` is null or a state from this FMU (the caller's contract).
+    let b = unsafe { state_box(state) }
         .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
-    let size = out(size, "size pointer")?;
+    // SAFETY: `size` is a valid pointer (the caller's contract).
+    let size = unsafe { out(size, "size pointer") }?;
     *size = serialize(&b.snapshot).len();
     Ok(fmi2OK)
 }
@@ -261,7 +282,8 @@ pub unsafe fn serialize_state(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> CallResult {
-    let b = state_box(state)
+    // SAFETY: `state` is null or a state from this FMU (the caller's contract).
+    let b = unsafe { state_box(state) }
         .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
     let data = serialize(&b.snapshot);
     if size < data.len() {
@@ -271,12 +293,15 @@ pub unsafe fn serialize_state(
         )));
     }
     // States may exceed MAX_ARRAY (solver.step = 1e-5 keeps 4 x 1e5 window samples).
-    let buffer = slice_mut_up_to(
-        bytes as *mut u8,
-        data.len(),
-        MAX_STATE_BYTES,
-        "serializedState",
-    )?;
+    // SAFETY: `bytes` holds `size >= data.len()` bytes (the caller's contract).
+    let buffer = unsafe {
+        slice_mut_up_to(
+            bytes as *mut u8,
+            data.len(),
+            MAX_STATE_BYTES,
+            "serializedState",
+        )
+    }?;
     buffer.copy_from_slice(&data);
     Ok(fmi2OK)
 }
@@ -290,10 +315,17 @@ pub unsafe fn deserialize_state(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> CallResult {
-    let slot = out(state, "FMUstate pointer")?;
-    let data = slice_up_to(bytes as *const u8, size, MAX_STATE_BYTES, "serializedState")?;
+    // SAFETY: `state` is a valid slot pointer and `bytes` holds `size` bytes (the caller's
+    // contract).
+    let (slot, data) = unsafe {
+        (
+            out(state, "FMUstate pointer")?,
+            slice_up_to(bytes as *const u8, size, MAX_STATE_BYTES, "serializedState")?,
+        )
+    };
     let snapshot = deserialize(data).map_err(Failure::error)?;
-    store(slot, snapshot)
+    // SAFETY: the slot holds null or a state the master got from this FMU (FMI 2.0).
+    unsafe { store(slot, snapshot) }
 }
 
 /// Puts a snapshot into the master's slot: a new state if the slot is null, else the state it
@@ -302,7 +334,9 @@ pub unsafe fn deserialize_state(
 /// # Safety
 /// `*slot` must be null or a pointer the master got from this FMU.
 unsafe fn store(slot: &mut fmi2FMUstate, snapshot: Snapshot) -> CallResult {
-    match state_box(*slot) {
+    // SAFETY: `*slot` is null or a pointer the master got from this FMU (the caller's
+    // contract).
+    match unsafe { state_box(*slot) } {
         Some(existing) => existing.snapshot = snapshot,
         None if slot.is_null() => {
             *slot = Box::into_raw(Box::new(StateBox {
@@ -323,7 +357,9 @@ unsafe fn state_box<'a>(state: fmi2FMUstate) -> Option<&'a mut StateBox> {
         return None;
     }
     let b = state as *mut StateBox;
-    (std::ptr::addr_of!((*b).magic).read() == STATE_MAGIC).then(|| &mut *b)
+    // SAFETY: non-null and aligned; by the caller's contract the memory held a StateBox, whose
+    // first field is the magic word: only that word is read before the memory is trusted.
+    unsafe { (std::ptr::addr_of!((*b).magic).read() == STATE_MAGIC).then(|| &mut *b) }
 }
 
 /// Capabilities this FMU declares false answer with a clear error.
@@ -338,7 +374,8 @@ pub fn unsupported(what: &str) -> CallResult {
 /// # Safety
 /// `value` must be a valid pointer.
 pub unsafe fn status<T>(value: *mut T, answer: Option<T>, kind: fmi2StatusKind) -> CallResult {
-    let value = out(value, "value pointer")?;
+    // SAFETY: `value` is a valid pointer (the caller's contract).
+    let value = unsafe { out(value, "value pointer") }?;
     match answer {
         Some(a) => {
             *value = a;
@@ -355,10 +392,13 @@ pub unsafe fn status<T>(value: *mut T, answer: Option<T>, kind: fmi2StatusKind) 
 /// # Safety
 /// `c` must be null or an instance pointer.
 pub unsafe fn free_instance(c: fmi2Component) {
-    if let Some(i) = super::guard::instance(c) {
+    // SAFETY: `c` is null or an instance pointer (the caller's contract).
+    if let Some(i) = unsafe { super::guard::instance(c) } {
         i.logger.log(fmi2OK, "fmi2FreeInstance: instance freed");
         i.magic = 0;
-        drop(Box::from_raw(i as *mut Instance));
+        // SAFETY: `i` came from `Box::into_raw` in `instantiate` and is freed once: its magic
+        // is cleared first, so a second fmi2FreeInstance finds no instance.
+        drop(unsafe { Box::from_raw(i as *mut Instance) });
     }
 }
 

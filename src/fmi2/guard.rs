@@ -20,7 +20,10 @@ pub unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
     // Read only the leading magic word before trusting the memory as an Instance: a reference
     // to foreign bytes would already be undefined behaviour.
     let p = c as *mut Instance;
-    (std::ptr::addr_of!((*p).magic).read() == INSTANCE_MAGIC).then(|| &mut *p)
+    // SAFETY: `c` is non-null, aligned and (by the caller's contract) points to memory that
+    // held an Instance, whose first field is the magic word; only that word is read, and the
+    // memory is trusted as an Instance only when it carries the magic.
+    unsafe { (std::ptr::addr_of!((*p).magic).read() == INSTANCE_MAGIC).then(|| &mut *p) }
 }
 
 /// Runs `body` on the instance behind `c` if `call` is legal in its state.
@@ -33,7 +36,8 @@ pub unsafe fn with_instance(
     function: &str,
     body: impl FnOnce(&mut Instance) -> CallResult,
 ) -> fmi2Status {
-    let Some(inst) = instance(c) else {
+    // SAFETY: the caller's contract is that of `instance`.
+    let Some(inst) = (unsafe { instance(c) }) else {
         // Without an instance there is no logger to tell.
         return fmi2Error;
     };
@@ -89,7 +93,8 @@ pub fn panic_message(panic: &Box<dyn Any + Send>) -> String {
 /// # Safety
 /// `ptr` must point to at least `n` valid elements when it is not null.
 pub unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
-    slice_up_to(ptr, n, MAX_ARRAY, what)
+    // SAFETY: the caller's contract is that of `slice_up_to`.
+    unsafe { slice_up_to(ptr, n, MAX_ARRAY, what) }
 }
 
 /// As [`slice`], with a bound of `max` elements instead of [`MAX_ARRAY`].
@@ -106,7 +111,9 @@ pub unsafe fn slice_up_to<'a, T>(
         return Ok(&[]);
     }
     check_array(ptr as usize, std::mem::align_of::<T>(), n, max, what)?;
-    Ok(std::slice::from_raw_parts(ptr, n))
+    // SAFETY: `ptr` is non-null and aligned (checked above) and points to `n` valid elements
+    // (the caller's contract); `n` is bounded, so the slice fits the address space.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
 }
 
 /// A mutable slice from a C array, refusing null pointers and implausible lengths.
@@ -114,7 +121,8 @@ pub unsafe fn slice_up_to<'a, T>(
 /// # Safety
 /// `ptr` must point to at least `n` valid elements when it is not null.
 pub unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
-    slice_mut_up_to(ptr, n, MAX_ARRAY, what)
+    // SAFETY: the caller's contract is that of `slice_mut_up_to`.
+    unsafe { slice_mut_up_to(ptr, n, MAX_ARRAY, what) }
 }
 
 /// As [`slice_mut`], with a bound of `max` elements instead of [`MAX_ARRAY`].
@@ -131,7 +139,8 @@ pub unsafe fn slice_mut_up_to<'a, T>(
         return Ok(&mut []);
     }
     check_array(ptr as usize, std::mem::align_of::<T>(), n, max, what)?;
-    Ok(std::slice::from_raw_parts_mut(ptr, n))
+    // SAFETY: as in `slice_up_to`; the master does not touch the array during the call.
+    Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
 /// The target of an out-pointer, refusing null and misaligned pointers.
@@ -143,7 +152,9 @@ pub unsafe fn out<'a, T>(ptr: *mut T, what: &str) -> Result<&'a mut T, Failure> 
         return Err(Failure::error(format!("{what} is NULL")));
     }
     check_array(ptr as usize, std::mem::align_of::<T>(), 1, 1, what)?;
-    Ok(&mut *ptr)
+    // SAFETY: `ptr` is non-null and aligned (checked above) and writable (the caller's
+    // contract).
+    Ok(unsafe { &mut *ptr })
 }
 
 /// Longest array any call accepts; longer is taken as a corrupt length.

@@ -3,7 +3,7 @@
 use super::ffi::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status};
 use super::logging::Logger;
 use super::state_machine::State;
-use super::variables::{default_inputs, find, Access, Kind, Value};
+use super::variables::{default_inputs, find, Access, Kind, Value, ROAD_HEIGHT_VR};
 use crate::model::outputs::Part;
 use crate::model::{Inputs, Outputs, Params, Simulator};
 
@@ -69,7 +69,29 @@ pub struct Instance {
     pub data: Snapshot,
     /// Outputs at the current time, each [`Part`] valid where `fresh` says so.
     outputs: Outputs,
-    fresh: [bool; 2],
+    fresh: Fresh,
+}
+
+/// Which parts of the held outputs are up to date.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct Fresh {
+    motion: bool,
+    iso: bool,
+}
+
+impl Fresh {
+    /// Nothing up to date.
+    const NONE: Fresh = Fresh {
+        motion: false,
+        iso: false,
+    };
+
+    fn flag(&mut self, part: Part) -> &mut bool {
+        match part {
+            Part::Motion => &mut self.motion,
+            Part::Iso => &mut self.iso,
+        }
+    }
 }
 
 impl Snapshot {
@@ -99,7 +121,7 @@ impl Instance {
             logger,
             data: Snapshot::fresh(),
             outputs: Outputs::default(),
-            fresh: [false; 2],
+            fresh: Fresh::NONE,
         }
     }
 
@@ -147,14 +169,14 @@ impl Instance {
     /// fmi2Reset: as if just instantiated (the logger and its switches are kept).
     pub fn reset(&mut self) -> CallResult {
         self.data = Snapshot::fresh();
-        self.fresh = [false; 2];
+        self.fresh = Fresh::NONE;
         Ok(fmi2OK)
     }
 
     /// Marks the instance unusable after an internal fault.
     pub fn poison(&mut self) {
         self.data.state = State::Error;
-        self.fresh = [false; 2];
+        self.fresh = Fresh::NONE;
     }
 
     /// The ride, built from the current parameters and inputs if needed.
@@ -170,11 +192,11 @@ impl Instance {
 
     /// The outputs with `part` up to date (computed once per communication point).
     fn outputs(&mut self, part: Part) -> Result<&Outputs, Failure> {
-        if !self.fresh[part as usize] {
+        if !*self.fresh.flag(part) {
             self.simulator()?;
             let sim = self.data.sim.as_ref().expect("built above");
             self.outputs.update(part, sim);
-            self.fresh[part as usize] = true;
+            *self.fresh.flag(part) = true;
         }
         Ok(&self.outputs)
     }
@@ -186,7 +208,7 @@ impl Instance {
             Access::Parameter { get, .. } => get(&self.data.params),
             Access::Calculated(get) => get(&self.data.params),
             Access::Input { get, .. } => Value::Real(get(&self.data.inputs)),
-            Access::Output(part, get) => get(self.outputs(part)?),
+            Access::Output(part, get, _) => get(self.outputs(part)?),
         })
     }
 
@@ -214,7 +236,7 @@ impl Instance {
                 let mut inputs = self.data.inputs;
                 set(&mut inputs, x);
                 // A new value without a derivative is held over the next step.
-                if var.name == "road_height" {
+                if var.vr == ROAD_HEIGHT_VR {
                     inputs.road_height_rate = 0.0;
                 } else {
                     inputs.speed_rate = 0.0;
@@ -229,7 +251,7 @@ impl Instance {
                 )))
             }
         }
-        self.fresh = [false; 2];
+        self.fresh = Fresh::NONE;
         Ok(fmi2OK)
     }
 
@@ -252,13 +274,13 @@ impl Instance {
             )));
         }
         let mut inputs = self.data.inputs;
-        if var.name == "road_height" {
+        if var.vr == ROAD_HEIGHT_VR {
             inputs.road_height_rate = value;
         } else {
             inputs.speed_rate = value;
         }
         self.apply_inputs(inputs)?;
-        self.fresh = [false; 2];
+        self.fresh = Fresh::NONE;
         Ok(fmi2OK)
     }
 
@@ -310,7 +332,7 @@ impl Instance {
             )));
         }
         sim.advance(step).map_err(Failure::error)?;
-        self.fresh = [false; 2];
+        self.fresh = Fresh::NONE;
         Ok(fmi2OK)
     }
 
@@ -330,7 +352,7 @@ impl Instance {
     /// fmi2SetFMUstate.
     pub fn restore(&mut self, s: &Snapshot) {
         self.data = s.clone();
-        self.fresh = [false; 2];
+        self.fresh = Fresh::NONE;
     }
 }
 

@@ -7,33 +7,106 @@ use super::ffi::{
     fmi2Status, fmi2Warning,
 };
 
-/// Declared log categories (name, description), in bit order.
-pub const CATEGORIES: [(&str, &str); 6] = [
-    (
-        "logEvents",
-        "Lifecycle calls: instantiation, initialisation, reset, termination",
-    ),
-    ("logStatusWarning", "Calls that returned fmi2Warning"),
-    (
-        "logStatusDiscard",
-        "Calls whose values were rejected (fmi2Discard)",
-    ),
-    (
-        "logStatusError",
-        "Calls that failed (fmi2Error): illegal call sequences, bad arguments",
-    ),
-    ("logStatusFatal", "Internal faults (fmi2Fatal)"),
-    ("logAll", "Everything"),
-];
+/// A declared log category; `All` switches every other one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Category {
+    /// Lifecycle calls.
+    Events,
+    /// Calls that returned fmi2Warning.
+    StatusWarning,
+    /// Calls whose values were rejected.
+    StatusDiscard,
+    /// Calls that failed.
+    StatusError,
+    /// Internal faults.
+    StatusFatal,
+    /// Everything.
+    All,
+}
 
-/// The category a status is logged under.
-pub fn category_of(status: fmi2Status) -> usize {
-    match status {
-        fmi2Warning => 1,
-        fmi2Discard => 2,
-        fmi2Error => 3,
-        fmi2Fatal => 4,
-        _ => 0,
+impl Category {
+    /// Every category, in modelDescription order.
+    pub const ALL: [Category; 6] = [
+        Category::Events,
+        Category::StatusWarning,
+        Category::StatusDiscard,
+        Category::StatusError,
+        Category::StatusFatal,
+        Category::All,
+    ];
+
+    /// Categories a message can be logged under (all but [`Category::All`]).
+    const PROBLEMS: [Category; 4] = [
+        Category::StatusWarning,
+        Category::StatusDiscard,
+        Category::StatusError,
+        Category::StatusFatal,
+    ];
+
+    /// Name in modelDescription.xml and in fmi2SetDebugLogging.
+    pub fn name(self) -> &'static str {
+        match self {
+            Category::Events => "logEvents",
+            Category::StatusWarning => "logStatusWarning",
+            Category::StatusDiscard => "logStatusDiscard",
+            Category::StatusError => "logStatusError",
+            Category::StatusFatal => "logStatusFatal",
+            Category::All => "logAll",
+        }
+    }
+
+    /// Description in modelDescription.xml.
+    pub fn description(self) -> &'static str {
+        match self {
+            Category::Events => {
+                "Lifecycle calls: instantiation, initialisation, reset, termination"
+            }
+            Category::StatusWarning => "Calls that returned fmi2Warning",
+            Category::StatusDiscard => "Calls whose values were rejected (fmi2Discard)",
+            Category::StatusError => {
+                "Calls that failed (fmi2Error): illegal call sequences, bad arguments"
+            }
+            Category::StatusFatal => "Internal faults (fmi2Fatal)",
+            Category::All => "Everything",
+        }
+    }
+
+    /// The category a status is logged under.
+    pub fn of(status: fmi2Status) -> Category {
+        match status {
+            fmi2Warning => Category::StatusWarning,
+            fmi2Discard => Category::StatusDiscard,
+            fmi2Error => Category::StatusError,
+            fmi2Fatal => Category::StatusFatal,
+            _ => Category::Events,
+        }
+    }
+
+    /// The categories a switch of this one turns on or off.
+    fn set(self) -> Categories {
+        match self {
+            Category::All => Categories::EVERY,
+            c => Categories(1 << c as u32),
+        }
+    }
+}
+
+/// A set of categories.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Categories(u32);
+
+impl Categories {
+    const NONE: Categories = Categories(0);
+    const EVERY: Categories = Categories(u32::MAX);
+
+    fn of(categories: &[Category]) -> Categories {
+        categories
+            .iter()
+            .fold(Categories::NONE, |s, c| Categories(s.0 | c.set().0))
+    }
+
+    fn contains(self, c: Category) -> bool {
+        self.0 & c.set().0 == c.set().0
     }
 }
 
@@ -43,12 +116,8 @@ pub struct Logger {
     callback: fmi2CallbackLogger,
     environment: fmi2ComponentEnvironment,
     name: CString,
-    enabled: u32,
+    enabled: Categories,
 }
-
-// Problems are reported even before the master switches debug logging on: a master that wants
-// silence turns these categories off with fmi2SetDebugLogging.
-const PROBLEMS: u32 = 0b1_1110;
 
 impl Logger {
     /// A logger for an instance; `logging_on` enables every category.
@@ -62,43 +131,44 @@ impl Logger {
             callback,
             environment,
             name: c_string(name),
-            enabled: if logging_on { u32::MAX } else { PROBLEMS },
+            // Problems are reported even before the master switches debug logging on: a master
+            // that wants silence turns these categories off with fmi2SetDebugLogging.
+            enabled: if logging_on {
+                Categories::EVERY
+            } else {
+                Categories::of(&Category::PROBLEMS)
+            },
         }
-    }
-
-    /// The instance name as given to fmi2Instantiate.
-    pub fn instance_name(&self) -> &str {
-        self.name.to_str().unwrap_or("?")
     }
 
     /// Switches categories; `None` means all of them.
     pub fn set_categories(&mut self, on: bool, names: Option<&[String]>) -> Result<(), String> {
-        let mask = match names {
-            None => u32::MAX,
+        let switched = match names {
+            None => Categories::EVERY,
             Some(names) => {
-                let mut mask = 0;
+                let mut which = Vec::with_capacity(names.len());
                 for n in names {
-                    let bit = CATEGORIES
-                        .iter()
-                        .position(|(c, _)| c == n)
+                    let category = Category::ALL
+                        .into_iter()
+                        .find(|c| c.name() == n)
                         .ok_or_else(|| format!("unknown log category \"{n}\""))?;
-                    mask |= if bit == 5 { u32::MAX } else { 1 << bit };
+                    which.push(category);
                 }
-                mask
+                Categories::of(&which)
             }
         };
-        if on {
-            self.enabled |= mask;
+        self.enabled = Categories(if on {
+            self.enabled.0 | switched.0
         } else {
-            self.enabled &= !mask;
-        }
+            self.enabled.0 & !switched.0
+        });
         Ok(())
     }
 
     /// True if messages of this status would be passed to the master (so callers can skip
     /// formatting them).
     pub fn enabled(&self, status: fmi2Status) -> bool {
-        self.callback.is_some() && self.enabled & (1 << category_of(status)) != 0
+        self.callback.is_some() && self.enabled.contains(Category::of(status))
     }
 
     /// Passes a message to the master, with the format "%s" so no '%' in it is ever read as a
@@ -110,7 +180,7 @@ impl Logger {
         if !self.enabled(status) {
             return;
         }
-        let category = c_string(CATEGORIES[category_of(status)].0);
+        let category = c_string(Category::of(status).name());
         let message = c_string(message);
         // SAFETY: the master gave this callback for this instance; all strings are valid C
         // strings that outlive the call.

@@ -3,6 +3,8 @@
 
 // Names follow the C standard (fmi2OK, fmi2Error, ...).
 #![allow(non_upper_case_globals)]
+// Every unsafe operation in an unsafe function is in its own block with its own SAFETY line.
+#![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod abi;
 pub mod calls;

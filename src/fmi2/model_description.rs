@@ -7,8 +7,8 @@ use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
-use super::logging::CATEGORIES;
-use super::variables::{direct_dependencies, Access, Value, UNITS, VARIABLES};
+use super::logging::Category;
+use super::variables::{direct_dependencies, Access, Value, Variable, UNITS, VARIABLES};
 
 /// FMI model identifier (name of the shared library).
 pub const MODEL_IDENTIFIER: &str = "escooter";
@@ -89,12 +89,12 @@ fn render(guid: &str) -> String {
     }
     write(Event::End(BytesEnd::new("UnitDefinitions")));
     write(Event::Start(BytesStart::new("LogCategories")));
-    for (name, description) in CATEGORIES {
+    for category in Category::ALL {
         write(Event::Empty(element(
             "Category",
             &[
-                ("name", name.to_string()),
-                ("description", description.to_string()),
+                ("name", category.name().to_string()),
+                ("description", category.description().to_string()),
             ],
         )));
     }
@@ -127,15 +127,12 @@ fn render(guid: &str) -> String {
         if let Some(d) = v.display_unit {
             typed.push(("displayUnit", d.to_string()));
         }
-        match v.range {
-            super::variables::Range::NonNegative | super::variables::Range::Positive => {
-                typed.push(("min", "0".into()))
-            }
-            super::variables::Range::Between(lo, hi) => {
-                typed.push(("min", range_bound(v, lo)));
-                typed.push(("max", range_bound(v, hi)));
-            }
-            super::variables::Range::Any => {}
+        let (min, max) = v.range.bounds();
+        if let Some(lo) = min {
+            typed.push(("min", range_bound(v, lo)));
+        }
+        if let Some(hi) = max {
+            typed.push(("max", range_bound(v, hi)));
         }
         if let Some(start) = v.start() {
             typed.push((
@@ -169,8 +166,7 @@ fn render(guid: &str) -> String {
     write(Event::Start(BytesStart::new("Outputs")));
     for i in &outputs {
         let deps: Vec<String> = direct_dependencies(&VARIABLES[i - 1])
-            .iter()
-            .map(|name| index_by_name(name).to_string())
+            .map(|input| position_of(input).to_string())
             .collect();
         write(Event::Empty(element(
             "Unknown",
@@ -196,16 +192,18 @@ fn render(guid: &str) -> String {
     xml
 }
 
-/// 1-based index of a variable in ModelVariables.
-fn index_by_name(name: &str) -> usize {
+/// 1-based index of a variable of the table in ModelVariables.
+fn position_of(v: &Variable) -> usize {
     1 + VARIABLES
         .iter()
-        .position(|v| v.name == name)
-        .expect("dependencies name variables of the table")
+        .position(|w| w.vr == v.vr && w.kind == v.kind)
+        .expect("a variable of the table")
 }
 
 fn range_bound(v: &super::variables::Variable, x: f64) -> String {
     match v.kind {
+        // A bound at zero is written as the integer 0 for every type.
+        _ if x == 0.0 => "0".into(),
         super::variables::Kind::Integer => (x as i64).to_string(),
         _ => format_real(x),
     }

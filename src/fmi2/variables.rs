@@ -2,6 +2,7 @@
 //! reference and the documentation page.
 
 use crate::model::iso2631::HealthEquation;
+use crate::model::limits::{self, Range};
 use crate::model::outputs::Part;
 use crate::model::road::AmplitudeConvention;
 use crate::model::{Inputs, Outputs, Params};
@@ -47,21 +48,9 @@ pub enum Access {
         /// Writes the value.
         set: fn(&mut Inputs, f64),
     },
-    /// An output, in the part of [`Outputs`] that computes it.
-    Output(Part, fn(&Outputs) -> Value),
-}
-
-/// Allowed values of a variable, checked on every set.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Range {
-    /// Any finite value.
-    Any,
-    /// `>= 0`.
-    NonNegative,
-    /// `> 0`.
-    Positive,
-    /// `lo <= value <= hi`.
-    Between(f64, f64),
+    /// An output, in the part of [`Outputs`] that computes it, with the value references of
+    /// the inputs it depends on directly (without stepping; ModelStructure/Outputs).
+    Output(Part, fn(&Outputs) -> Value, &'static [u32]),
 }
 
 /// One row of the table.
@@ -127,23 +116,14 @@ impl Variable {
             Value::Integer(i) => i as f64,
             Value::Boolean(_) => return Ok(()),
         };
-        let ok = x.is_finite()
-            && match self.range {
-                Range::Any => true,
-                Range::NonNegative => x >= 0.0,
-                Range::Positive => x > 0.0,
-                Range::Between(lo, hi) => (lo..=hi).contains(&x),
-            };
-        if ok {
+        if self.range.contains(x) {
             return Ok(());
         }
-        let wanted = match self.range {
-            Range::Any => "a finite number".to_string(),
-            Range::NonNegative => "a finite number >= 0".to_string(),
-            Range::Positive => "a finite number > 0".to_string(),
-            Range::Between(lo, hi) => format!("between {lo} and {hi}"),
-        };
-        Err(format!("{} = {x} rejected: must be {wanted}", self.name))
+        Err(format!(
+            "{} = {x} rejected: must be {}",
+            self.name,
+            self.range.wanted()
+        ))
     }
 }
 
@@ -174,9 +154,9 @@ fn boolean(v: Value) -> bool {
 }
 
 macro_rules! param_real {
-    ($name:literal, $vr:literal, $unit:expr, $disp:expr, $range:expr, $field:ident $(. $sub:ident)*, $desc:literal) => {
+    ($limit:expr, $vr:literal, $unit:expr, $disp:expr, $field:ident $(. $sub:ident)*, $desc:literal) => {
         Variable {
-            name: $name,
+            name: $limit.name,
             vr: $vr,
             kind: Kind::Real,
             access: Access::Parameter {
@@ -185,19 +165,19 @@ macro_rules! param_real {
             },
             unit: $unit,
             display_unit: $disp,
-            range: $range,
+            range: $limit.range,
             description: $desc,
         }
     };
 }
 
 macro_rules! output {
-    ($part:ident, $name:literal, $vr:literal, $kind:ident, $unit:expr, |$o:ident| $get:expr, $desc:literal) => {
+    ($part:ident, [$($input:ident),*], $name:literal, $vr:literal, $kind:ident, $unit:expr, |$o:ident| $get:expr, $desc:literal) => {
         Variable {
             name: $name,
             vr: $vr,
             kind: Kind::$kind,
-            access: Access::Output(Part::$part, |$o| Value::$kind($get)),
+            access: Access::Output(Part::$part, |$o| Value::$kind($get), &[$($input),*]),
             unit: $unit,
             display_unit: None,
             range: Range::Any,
@@ -205,6 +185,11 @@ macro_rules! output {
         }
     };
 }
+
+/// Value reference of the input `road_height`.
+pub const ROAD_HEIGHT_VR: u32 = 1;
+/// Value reference of the input `speed`.
+pub const SPEED_VR: u32 = 2;
 
 const M: Option<&str> = Some("m");
 const MS2: Option<&str> = Some("m/s2");
@@ -215,8 +200,8 @@ const NONE: Option<&str> = None;
 /// outputs).
 pub static VARIABLES: &[Variable] = &[
     Variable {
-        name: "road_height",
-        vr: 1,
+        name: limits::ROAD_HEIGHT.name,
+        vr: ROAD_HEIGHT_VR,
         kind: Kind::Real,
         access: Access::Input {
             get: |i| i.road_height,
@@ -224,12 +209,12 @@ pub static VARIABLES: &[Variable] = &[
         },
         unit: M,
         display_unit: None,
-        range: Range::Any,
+        range: limits::ROAD_HEIGHT.range,
         description: "External road elevation under the front wheel, added to the built-in road",
     },
     Variable {
-        name: "speed",
-        vr: 2,
+        name: limits::SPEED.name,
+        vr: SPEED_VR,
         kind: Kind::Real,
         access: Access::Input {
             get: |i| i.speed,
@@ -237,19 +222,19 @@ pub static VARIABLES: &[Variable] = &[
         },
         unit: Some("m/s"),
         display_unit: Some("km/h"),
-        range: Range::NonNegative,
+        range: limits::SPEED.range,
         description: "Forward speed",
     },
-    param_real!("frame.mass", 100, Some("kg"), NONE, Range::Positive, frame_mass, "Scooter frame mass"),
-    param_real!("rider.mass", 101, Some("kg"), NONE, Range::Positive, rider_mass, "Standing rider mass (rigid with the frame)"),
-    param_real!("tire.mass", 102, Some("kg"), NONE, Range::Positive, tire_mass, "Mass of each wheel (point mass)"),
-    param_real!("geometry.wheelbase", 103, M, NONE, Range::Positive, wheelbase, "Distance between the wheel centres"),
-    param_real!("body.x_cg", 104, M, NONE, Range::Any, x_cg, "Longitudinal position of the main body's centre of gravity (x forward, origin midway between the wheels)"),
-    param_real!("body.z_cg", 105, M, NONE, Range::Any, z_cg, "Height of the main body's centre of gravity"),
-    param_real!("body.I_pitch", 106, Some("kg.m2"), NONE, Range::Positive, i_pitch, "Pitch inertia of frame + rider about their common centre of gravity (project estimate)"),
-    param_real!("fork.alpha0", 107, Some("rad"), Some("deg"), Range::Between(-1.5, 1.5), alpha0, "Steering column angle from vertical (project estimate)"),
-    param_real!("tire.k", 108, Some("N/m"), NONE, Range::Positive, tire_k, "Tyre-road contact stiffness"),
-    param_real!("tire.d", 109, Some("N.s/m"), NONE, Range::NonNegative, tire_d, "Tyre-road contact damping"),
+    param_real!(limits::FRAME_MASS, 100, Some("kg"), NONE, frame_mass, "Scooter frame mass"),
+    param_real!(limits::RIDER_MASS, 101, Some("kg"), NONE, rider_mass, "Standing rider mass (rigid with the frame)"),
+    param_real!(limits::TIRE_MASS, 102, Some("kg"), NONE, tire_mass, "Mass of each wheel (point mass)"),
+    param_real!(limits::WHEELBASE, 103, M, NONE, wheelbase, "Distance between the wheel centres"),
+    param_real!(limits::X_CG, 104, M, NONE, x_cg, "Longitudinal position of the main body's centre of gravity (x forward, origin midway between the wheels)"),
+    param_real!(limits::Z_CG, 105, M, NONE, z_cg, "Height of the main body's centre of gravity"),
+    param_real!(limits::I_PITCH, 106, Some("kg.m2"), NONE, i_pitch, "Pitch inertia of frame + rider about their common centre of gravity (project estimate)"),
+    param_real!(limits::ALPHA0, 107, Some("rad"), Some("deg"), alpha0, "Steering column angle from vertical (project estimate)"),
+    param_real!(limits::TIRE_K, 108, Some("N/m"), NONE, tire_k, "Tyre-road contact stiffness"),
+    param_real!(limits::TIRE_D, 109, Some("N.s/m"), NONE, tire_d, "Tyre-road contact damping"),
     Variable {
         name: "tire.liftoff",
         vr: 110,
@@ -263,18 +248,18 @@ pub static VARIABLES: &[Variable] = &[
         range: Range::Any,
         description: "Tyres may leave the road (force max(0, F_c)); false = the paper's linear model",
     },
-    param_real!("suspension.k", 111, Some("N/m"), NONE, Range::NonNegative, suspension_k, "Front suspension stiffness"),
-    param_real!("suspension.zeta", 112, Some("1"), NONE, Range::NonNegative, suspension_zeta, "Front suspension damping ratio (paper eq. 11)"),
-    param_real!("feet.x", 113, M, NONE, Range::Any, feet.x, "Feet point, longitudinal position (deck top)"),
-    param_real!("feet.z", 114, M, NONE, Range::Any, feet.z, "Feet point, height (deck top)"),
-    param_real!("seat.x", 115, M, NONE, Range::Any, seat.x, "Seat point, longitudinal position"),
-    param_real!("seat.z", 116, M, NONE, Range::Any, seat.z, "Seat point, height"),
-    param_real!("hands.x", 117, M, NONE, Range::Any, hands.x, "Handlebar point, longitudinal position"),
-    param_real!("hands.z", 118, M, NONE, Range::Any, hands.z, "Handlebar point, height"),
-    param_real!("g", 119, MS2, NONE, Range::NonNegative, g, "Gravitational acceleration"),
-    param_real!("road.phi0", 120, Some("m3"), NONE, Range::NonNegative, road.phi0, "ISO 8608 road PSD Phi(Omega0) at Omega0 = 1 rad/m (AB 2e-6, BC 8e-6, CD 32e-6, DE 128e-6, EF 512e-6); 0 = flat built-in road"),
+    param_real!(limits::SUSPENSION_K, 111, Some("N/m"), NONE, suspension_k, "Front suspension stiffness"),
+    param_real!(limits::SUSPENSION_ZETA, 112, Some("1"), NONE, suspension_zeta, "Front suspension damping ratio (paper eq. 11)"),
+    param_real!(limits::FEET_X, 113, M, NONE, feet.x, "Feet point, longitudinal position (deck top)"),
+    param_real!(limits::FEET_Z, 114, M, NONE, feet.z, "Feet point, height (deck top)"),
+    param_real!(limits::SEAT_X, 115, M, NONE, seat.x, "Seat point, longitudinal position"),
+    param_real!(limits::SEAT_Z, 116, M, NONE, seat.z, "Seat point, height"),
+    param_real!(limits::HANDS_X, 117, M, NONE, hands.x, "Handlebar point, longitudinal position"),
+    param_real!(limits::HANDS_Z, 118, M, NONE, hands.z, "Handlebar point, height"),
+    param_real!(limits::G, 119, MS2, NONE, g, "Gravitational acceleration"),
+    param_real!(limits::ROAD_PHI0, 120, Some("m3"), NONE, road.phi0, "ISO 8608 road PSD Phi(Omega0) at Omega0 = 1 rad/m (AB 2e-6, BC 8e-6, CD 32e-6, DE 128e-6, EF 512e-6); 0 = flat built-in road"),
     Variable {
-        name: "road.seed",
+        name: limits::ROAD_SEED.name,
         vr: 121,
         kind: Kind::Integer,
         access: Access::Parameter {
@@ -283,11 +268,11 @@ pub static VARIABLES: &[Variable] = &[
         },
         unit: None,
         display_unit: None,
-        range: Range::NonNegative,
+        range: limits::ROAD_SEED.range,
         description: "Seed of the road phases (ChaCha20): the same seed gives the same road everywhere",
     },
     Variable {
-        name: "road.amplitude",
+        name: limits::ROAD_AMPLITUDE.name,
         vr: 122,
         kind: Kind::Integer,
         access: Access::Parameter {
@@ -298,18 +283,18 @@ pub static VARIABLES: &[Variable] = &[
         },
         unit: None,
         display_unit: None,
-        range: Range::Between(1.0, 2.0),
+        range: limits::ROAD_AMPLITUDE.range,
         description: "Amplitude convention: 1 = iso A_i = sqrt(2 Phi dOmega); 2 = paper eq. 18 A_i = sqrt(Phi dOmega/pi)",
     },
-    param_real!("road.length", 123, M, NONE, Range::Positive, road.length, "Road period: harmonics on the grid dOmega = 2 pi/length"),
-    param_real!("road.omega_min", 124, Some("rad/m"), NONE, Range::Positive, road.omega_min, "Lowest angular spatial frequency of the road"),
-    param_real!("road.omega_max", 125, Some("rad/m"), NONE, Range::Positive, road.omega_max, "Highest angular spatial frequency of the road"),
-    param_real!("road.waviness", 126, Some("1"), NONE, Range::Any, road.waviness, "ISO 8608 waviness w in Phi = phi0 (Omega/Omega0)^-w"),
-    param_real!("health.exposure", 127, Some("s"), NONE, Range::NonNegative, health_exposure, "Exposure duration for the health zone; 0 = the elapsed ride time"),
-    param_real!("health.lower_8h", 128, MS2, NONE, Range::Positive, health.lower_8h, "Lower bound of the ISO 2631-1 Annex B caution zone for 8 h"),
-    param_real!("health.upper_8h", 129, MS2, NONE, Range::Positive, health.upper_8h, "Upper bound of the ISO 2631-1 Annex B caution zone for 8 h"),
+    param_real!(limits::ROAD_LENGTH, 123, M, NONE, road.length, "Road period: harmonics on the grid dOmega = 2 pi/length"),
+    param_real!(limits::ROAD_OMEGA_MIN, 124, Some("rad/m"), NONE, road.omega_min, "Lowest angular spatial frequency of the road"),
+    param_real!(limits::ROAD_OMEGA_MAX, 125, Some("rad/m"), NONE, road.omega_max, "Highest angular spatial frequency of the road"),
+    param_real!(limits::ROAD_WAVINESS, 126, Some("1"), NONE, road.waviness, "ISO 8608 waviness w in Phi = phi0 (Omega/Omega0)^-w"),
+    param_real!(limits::HEALTH_EXPOSURE, 127, Some("s"), NONE, health_exposure, "Exposure duration for the health zone; 0 = the elapsed ride time"),
+    param_real!(limits::HEALTH_LOWER_8H, 128, MS2, NONE, health.lower_8h, "Lower bound of the ISO 2631-1 Annex B caution zone for 8 h"),
+    param_real!(limits::HEALTH_UPPER_8H, 129, MS2, NONE, health.upper_8h, "Upper bound of the ISO 2631-1 Annex B caution zone for 8 h"),
     Variable {
-        name: "health.equation",
+        name: limits::HEALTH_EQUATION.name,
         vr: 130,
         kind: Kind::Integer,
         access: Access::Parameter {
@@ -318,10 +303,10 @@ pub static VARIABLES: &[Variable] = &[
         },
         unit: None,
         display_unit: None,
-        range: Range::Between(1.0, 2.0),
+        range: limits::HEALTH_EQUATION.range,
         description: "Caution zone scaling with exposure: 1 = eq. B.1 (T^-1/2), 2 = eq. B.2 (T^-1/4)",
     },
-    param_real!("solver.step", 131, Some("s"), NONE, Range::Between(1e-5, 0.01), step, "Fixed internal time step, aligned to absolute time; must divide 1 s"),
+    param_real!(limits::STEP, 131, Some("s"), NONE, step, "Fixed internal time step, aligned to absolute time; must divide 1 s"),
     Variable {
         name: "suspension.d",
         vr: 300,
@@ -342,55 +327,55 @@ pub static VARIABLES: &[Variable] = &[
         range: Range::Any,
         description: "Main body mass, frame + rider",
     },
-    output!(Motion, "feet.a_z", 500, Real, MS2, |o| o.feet_a_z, "Vertical acceleration at the feet (unweighted)"),
-    output!(Motion, "feet.a_x", 501, Real, MS2, |o| o.feet_a_x, "Longitudinal acceleration at the feet (unweighted)"),
-    output!(Motion, "seat.a_z", 502, Real, MS2, |o| o.seat_a_z, "Vertical acceleration at the seat (unweighted)"),
-    output!(Motion, "seat.a_x", 503, Real, MS2, |o| o.seat_a_x, "Longitudinal acceleration at the seat (unweighted)"),
-    output!(Motion, "hands.a_z", 504, Real, MS2, |o| o.hands_a_z, "Vertical acceleration at the handlebar (unweighted)"),
-    output!(Motion, "hands.a_x", 505, Real, MS2, |o| o.hands_a_x, "Longitudinal acceleration at the handlebar (unweighted)"),
-    output!(Iso, "feet.awz", 510, Real, MS2, |o| o.feet.awz, "Wk-weighted vertical acceleration at the feet"),
-    output!(Iso, "feet.awx", 511, Real, MS2, |o| o.feet.awx, "Wd-weighted longitudinal acceleration at the feet"),
-    output!(Iso, "feet.awz_rms", 512, Real, MS2, |o| o.feet.awz_rms, "r.m.s. of feet.awz since the start"),
-    output!(Iso, "feet.awx_rms", 513, Real, MS2, |o| o.feet.awx_rms, "r.m.s. of feet.awx since the start"),
-    output!(Iso, "feet.a_v", 514, Real, MS2, |o| o.feet.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the feet"),
-    output!(Iso, "feet.vdv_z", 515, Real, Some("m/s1.75"), |o| o.feet.vdv_z, "Vibration dose value of feet.awz"),
-    output!(Iso, "feet.vdv_x", 516, Real, Some("m/s1.75"), |o| o.feet.vdv_x, "Vibration dose value of feet.awx"),
-    output!(Iso, "feet.mtvv_z", 517, Real, MS2, |o| o.feet.mtvv_z, "Maximum 1 s running r.m.s. of feet.awz"),
-    output!(Iso, "feet.mtvv_x", 518, Real, MS2, |o| o.feet.mtvv_x, "Maximum 1 s running r.m.s. of feet.awx"),
-    output!(Iso, "feet.crest_z", 519, Real, Some("1"), |o| o.feet.crest_z, "Crest factor of feet.awz"),
-    output!(Iso, "feet.crest_x", 520, Real, Some("1"), |o| o.feet.crest_x, "Crest factor of feet.awx"),
-    output!(Iso, "seat.awz", 530, Real, MS2, |o| o.seat.awz, "Wk-weighted vertical acceleration at the seat"),
-    output!(Iso, "seat.awx", 531, Real, MS2, |o| o.seat.awx, "Wd-weighted longitudinal acceleration at the seat"),
-    output!(Iso, "seat.awz_rms", 532, Real, MS2, |o| o.seat.awz_rms, "r.m.s. of seat.awz since the start"),
-    output!(Iso, "seat.awx_rms", 533, Real, MS2, |o| o.seat.awx_rms, "r.m.s. of seat.awx since the start"),
-    output!(Iso, "seat.a_v", 534, Real, MS2, |o| o.seat.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the seat"),
-    output!(Iso, "seat.vdv_z", 535, Real, Some("m/s1.75"), |o| o.seat.vdv_z, "Vibration dose value of seat.awz"),
-    output!(Iso, "seat.vdv_x", 536, Real, Some("m/s1.75"), |o| o.seat.vdv_x, "Vibration dose value of seat.awx"),
-    output!(Iso, "seat.mtvv_z", 537, Real, MS2, |o| o.seat.mtvv_z, "Maximum 1 s running r.m.s. of seat.awz"),
-    output!(Iso, "seat.mtvv_x", 538, Real, MS2, |o| o.seat.mtvv_x, "Maximum 1 s running r.m.s. of seat.awx"),
-    output!(Iso, "seat.crest_z", 539, Real, Some("1"), |o| o.seat.crest_z, "Crest factor of seat.awz"),
-    output!(Iso, "seat.crest_x", 540, Real, Some("1"), |o| o.seat.crest_x, "Crest factor of seat.awx"),
-    output!(Iso, "comfort.index", 550, Real, MS2, |o| o.comfort_index, "Comfort index = feet.a_v"),
-    output!(Iso, "comfort.category", 551, Integer, NONE, |o| o.comfort_category, "ISO 2631-1 Annex C: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable (highest band reached)"),
-    output!(Iso, "health.index", 552, Real, MS2, |o| o.health_index, "Health index max(feet.awz_rms, 1.4 feet.awx_rms) (applied at the feet of a standing rider)"),
-    output!(Iso, "health.zone", 553, Integer, NONE, |o| o.health_zone, "ISO 2631-1 Annex B caution zone: 0 below, 1 inside, 2 above"),
-    output!(Iso, "health.lower", 554, Real, MS2, |o| o.health_lower, "Lower bound of the caution zone for the exposure"),
-    output!(Iso, "health.upper", 555, Real, MS2, |o| o.health_upper, "Upper bound of the caution zone for the exposure"),
-    output!(Motion, "body.z", 560, Real, M, |o| o.body_z, "Main body vertical displacement from static equilibrium"),
-    output!(Motion, "body.pitch", 561, Real, Some("rad"), |o| o.body_pitch, "Main body pitch, nose up"),
-    output!(Motion, "body.vz", 562, Real, Some("m/s"), |o| o.body_vz, "Main body vertical velocity"),
-    output!(Motion, "body.pitch_rate", 563, Real, Some("rad/s"), |o| o.body_pitch_rate, "Main body pitch rate"),
-    output!(Motion, "wheel_front.z", 564, Real, M, |o| o.wheel_front_z, "Front wheel vertical displacement from static equilibrium"),
-    output!(Motion, "wheel_front.vz", 565, Real, Some("m/s"), |o| o.wheel_front_vz, "Front wheel vertical velocity"),
-    output!(Motion, "tire.front_force", 566, Real, N, |o| o.tire_front_force, "Front tyre contact force, compression positive"),
-    output!(Motion, "tire.rear_force", 567, Real, N, |o| o.tire_rear_force, "Rear tyre contact force, compression positive"),
-    output!(Motion, "tire.front_contact", 568, Boolean, NONE, |o| o.tire_front_contact, "Front tyre on the road (linear contact force > 0)"),
-    output!(Motion, "tire.rear_contact", 569, Boolean, NONE, |o| o.tire_rear_contact, "Rear tyre on the road (linear contact force > 0)"),
-    output!(Motion, "suspension.force", 570, Real, N, |o| o.suspension_force, "Front suspension force (vertical component), tension positive"),
-    output!(Motion, "fork.horizontal_force", 571, Real, N, |o| o.fork_horizontal_force, "Horizontal fork force F_s tan(alpha0) (paper eq. 8)"),
-    output!(Motion, "distance", 572, Real, M, |o| o.distance, "Distance travelled"),
-    output!(Motion, "road.front", 573, Real, M, |o| o.road_front, "Road height under the front wheel (built-in + external)"),
-    output!(Motion, "road.rear", 574, Real, M, |o| o.road_rear, "Road height under the rear wheel (the front wheel's road one wheelbase later)"),
+    output!(Motion, [SPEED_VR], "feet.a_z", 500, Real, MS2, |o| o.feet_a_z, "Vertical acceleration at the feet (unweighted)"),
+    output!(Motion, [SPEED_VR], "feet.a_x", 501, Real, MS2, |o| o.feet_a_x, "Longitudinal acceleration at the feet (unweighted)"),
+    output!(Motion, [SPEED_VR], "seat.a_z", 502, Real, MS2, |o| o.seat_a_z, "Vertical acceleration at the seat (unweighted)"),
+    output!(Motion, [SPEED_VR], "seat.a_x", 503, Real, MS2, |o| o.seat_a_x, "Longitudinal acceleration at the seat (unweighted)"),
+    output!(Motion, [SPEED_VR], "hands.a_z", 504, Real, MS2, |o| o.hands_a_z, "Vertical acceleration at the handlebar (unweighted)"),
+    output!(Motion, [SPEED_VR], "hands.a_x", 505, Real, MS2, |o| o.hands_a_x, "Longitudinal acceleration at the handlebar (unweighted)"),
+    output!(Iso, [], "feet.awz", 510, Real, MS2, |o| o.feet.awz, "Wk-weighted vertical acceleration at the feet"),
+    output!(Iso, [], "feet.awx", 511, Real, MS2, |o| o.feet.awx, "Wd-weighted longitudinal acceleration at the feet"),
+    output!(Iso, [], "feet.awz_rms", 512, Real, MS2, |o| o.feet.awz_rms, "r.m.s. of feet.awz since the start"),
+    output!(Iso, [], "feet.awx_rms", 513, Real, MS2, |o| o.feet.awx_rms, "r.m.s. of feet.awx since the start"),
+    output!(Iso, [], "feet.a_v", 514, Real, MS2, |o| o.feet.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the feet"),
+    output!(Iso, [], "feet.vdv_z", 515, Real, Some("m/s1.75"), |o| o.feet.vdv_z, "Vibration dose value of feet.awz"),
+    output!(Iso, [], "feet.vdv_x", 516, Real, Some("m/s1.75"), |o| o.feet.vdv_x, "Vibration dose value of feet.awx"),
+    output!(Iso, [], "feet.mtvv_z", 517, Real, MS2, |o| o.feet.mtvv_z, "Maximum 1 s running r.m.s. of feet.awz"),
+    output!(Iso, [], "feet.mtvv_x", 518, Real, MS2, |o| o.feet.mtvv_x, "Maximum 1 s running r.m.s. of feet.awx"),
+    output!(Iso, [], "feet.crest_z", 519, Real, Some("1"), |o| o.feet.crest_z, "Crest factor of feet.awz"),
+    output!(Iso, [], "feet.crest_x", 520, Real, Some("1"), |o| o.feet.crest_x, "Crest factor of feet.awx"),
+    output!(Iso, [], "seat.awz", 530, Real, MS2, |o| o.seat.awz, "Wk-weighted vertical acceleration at the seat"),
+    output!(Iso, [], "seat.awx", 531, Real, MS2, |o| o.seat.awx, "Wd-weighted longitudinal acceleration at the seat"),
+    output!(Iso, [], "seat.awz_rms", 532, Real, MS2, |o| o.seat.awz_rms, "r.m.s. of seat.awz since the start"),
+    output!(Iso, [], "seat.awx_rms", 533, Real, MS2, |o| o.seat.awx_rms, "r.m.s. of seat.awx since the start"),
+    output!(Iso, [], "seat.a_v", 534, Real, MS2, |o| o.seat.a_v, "Total value sqrt(awx_rms^2 + awz_rms^2) at the seat"),
+    output!(Iso, [], "seat.vdv_z", 535, Real, Some("m/s1.75"), |o| o.seat.vdv_z, "Vibration dose value of seat.awz"),
+    output!(Iso, [], "seat.vdv_x", 536, Real, Some("m/s1.75"), |o| o.seat.vdv_x, "Vibration dose value of seat.awx"),
+    output!(Iso, [], "seat.mtvv_z", 537, Real, MS2, |o| o.seat.mtvv_z, "Maximum 1 s running r.m.s. of seat.awz"),
+    output!(Iso, [], "seat.mtvv_x", 538, Real, MS2, |o| o.seat.mtvv_x, "Maximum 1 s running r.m.s. of seat.awx"),
+    output!(Iso, [], "seat.crest_z", 539, Real, Some("1"), |o| o.seat.crest_z, "Crest factor of seat.awz"),
+    output!(Iso, [], "seat.crest_x", 540, Real, Some("1"), |o| o.seat.crest_x, "Crest factor of seat.awx"),
+    output!(Iso, [], "comfort.index", 550, Real, MS2, |o| o.comfort_index, "Comfort index = feet.a_v"),
+    output!(Iso, [], "comfort.category", 551, Integer, NONE, |o| o.comfort_category, "ISO 2631-1 Annex C: 0 not uncomfortable, 1 a little, 2 fairly, 3 uncomfortable, 4 very, 5 extremely uncomfortable (highest band reached)"),
+    output!(Iso, [], "health.index", 552, Real, MS2, |o| o.health_index, "Health index max(feet.awz_rms, 1.4 feet.awx_rms) (applied at the feet of a standing rider)"),
+    output!(Iso, [], "health.zone", 553, Integer, NONE, |o| o.health_zone, "ISO 2631-1 Annex B caution zone: 0 below, 1 inside, 2 above"),
+    output!(Iso, [], "health.lower", 554, Real, MS2, |o| o.health_lower, "Lower bound of the caution zone for the exposure"),
+    output!(Iso, [], "health.upper", 555, Real, MS2, |o| o.health_upper, "Upper bound of the caution zone for the exposure"),
+    output!(Motion, [], "body.z", 560, Real, M, |o| o.body_z, "Main body vertical displacement from static equilibrium"),
+    output!(Motion, [], "body.pitch", 561, Real, Some("rad"), |o| o.body_pitch, "Main body pitch, nose up"),
+    output!(Motion, [], "body.vz", 562, Real, Some("m/s"), |o| o.body_vz, "Main body vertical velocity"),
+    output!(Motion, [], "body.pitch_rate", 563, Real, Some("rad/s"), |o| o.body_pitch_rate, "Main body pitch rate"),
+    output!(Motion, [], "wheel_front.z", 564, Real, M, |o| o.wheel_front_z, "Front wheel vertical displacement from static equilibrium"),
+    output!(Motion, [], "wheel_front.vz", 565, Real, Some("m/s"), |o| o.wheel_front_vz, "Front wheel vertical velocity"),
+    output!(Motion, [ROAD_HEIGHT_VR, SPEED_VR], "tire.front_force", 566, Real, N, |o| o.tire_front_force, "Front tyre contact force, compression positive"),
+    output!(Motion, [SPEED_VR], "tire.rear_force", 567, Real, N, |o| o.tire_rear_force, "Rear tyre contact force, compression positive"),
+    output!(Motion, [ROAD_HEIGHT_VR, SPEED_VR], "tire.front_contact", 568, Boolean, NONE, |o| o.tire_front_contact, "Front tyre on the road (linear contact force > 0)"),
+    output!(Motion, [SPEED_VR], "tire.rear_contact", 569, Boolean, NONE, |o| o.tire_rear_contact, "Rear tyre on the road (linear contact force > 0)"),
+    output!(Motion, [], "suspension.force", 570, Real, N, |o| o.suspension_force, "Front suspension force (vertical component), tension positive"),
+    output!(Motion, [], "fork.horizontal_force", 571, Real, N, |o| o.fork_horizontal_force, "Horizontal fork force F_s tan(alpha0) (paper eq. 8)"),
+    output!(Motion, [], "distance", 572, Real, M, |o| o.distance, "Distance travelled"),
+    output!(Motion, [ROAD_HEIGHT_VR], "road.front", 573, Real, M, |o| o.road_front, "Road height under the front wheel (built-in + external)"),
+    output!(Motion, [], "road.rear", 574, Real, M, |o| o.road_rear, "Road height under the rear wheel (the front wheel's road one wheelbase later)"),
 ];
 
 /// The variable with a value reference and base type.
@@ -449,16 +434,17 @@ pub static UNITS: &[Unit] = &[
     ("s", Some([0, 0, 1, 0]), &[]),
 ];
 
-/// Inputs an output depends on directly (without stepping), for ModelStructure/Outputs.
+/// The inputs an output depends on directly (without stepping), declared in its row: for
+/// ModelStructure/Outputs.
 ///
 /// Body accelerations feel the rear tyre, whose road rate is `speed * slope`; the front tyre
 /// meets `road_height` itself. Everything else depends on the inputs only through the state.
-pub fn direct_dependencies(v: &Variable) -> &'static [&'static str] {
-    match v.name {
-        "feet.a_z" | "feet.a_x" | "seat.a_z" | "seat.a_x" | "hands.a_z" | "hands.a_x" => &["speed"],
-        "tire.rear_force" | "tire.rear_contact" => &["speed"],
-        "tire.front_force" | "tire.front_contact" => &["road_height", "speed"],
-        "road.front" => &["road_height"],
+pub fn direct_dependencies(v: &Variable) -> impl Iterator<Item = &'static Variable> {
+    let inputs: &[u32] = match v.access {
+        Access::Output(_, _, inputs) => inputs,
         _ => &[],
-    }
+    };
+    inputs
+        .iter()
+        .map(|&vr| find(Kind::Real, vr).expect("direct dependencies are Real inputs"))
 }

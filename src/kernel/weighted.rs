@@ -1,47 +1,42 @@
-//! The weighted accelerations of every ISO channel from the padded coupled state: each
-//! channel is a fixed combination of the weighting filters' outputs, folded here into one
-//! matrix over the filter states.
+//! Linear outputs of the trailing blocks of a padded state (see [`super::step_matrices`]):
+//! `y = sum over blocks b, lanes i of rows[b][i] * x[b][i]`, one vector holding every output.
 
-use crate::model::dynamics::{CHANNELS, FILTERS};
-use crate::model::plant::Plant;
+use super::{Isa, Lanes, LANES};
 
-use super::step_matrices::{block_start, Padded, LANES};
-use super::Isa;
-
-const BLOCKS: usize = FILTERS.len();
-/// Number of weighted channels.
-pub const WEIGHTED: usize = CHANNELS.len();
-
-/// Per filter block and state, the contribution of that state to every channel.
+/// Per trailing block and lane, the contribution of that state to each of `W` outputs.
 #[derive(Clone, Debug)]
-pub struct WeightedOutputs {
-    rows: [[[f64; WEIGHTED]; LANES]; BLOCKS],
+pub struct WeightedOutputs<const W: usize, const B: usize, const P: usize> {
+    rows: [[[f64; W]; LANES]; B],
     isa: Isa,
 }
 
-impl WeightedOutputs {
-    /// The output matrix of `plant`.
-    pub fn new(plant: &Plant) -> Self {
-        let mut rows = [[[0.0; WEIGHTED]; LANES]; BLOCKS];
-        for (b, block) in plant.filters.iter().enumerate() {
-            for (i, &c) in block.c.iter().enumerate() {
-                for (ch, w) in plant.channel_weights.iter().enumerate() {
-                    rows[b][i][ch] = w[b] * c;
-                }
-            }
-        }
+impl<const W: usize, const B: usize, const P: usize> WeightedOutputs<W, B, P> {
+    const LAYOUT: () = assert!(P == LANES * (1 + B), "padded layout");
+
+    /// Outputs with `rows[b][i][w]` the weight of lane `i` of block `b` in output `w`.
+    pub fn new(rows: [[[f64; W]; LANES]; B]) -> Self {
+        let () = Self::LAYOUT;
         WeightedOutputs {
             rows,
             isa: Isa::detect(),
         }
     }
 
-    /// Weighted accelerations in [`CHANNELS`] order.
+    /// The same weights applied with the vector instructions of `isa` (which the CPU must
+    /// have: see [`Isa::is_available`]).
+    pub fn with_isa(mut self, isa: Isa) -> Self {
+        assert!(isa.is_available(), "{isa:?} is not available");
+        self.isa = isa;
+        self
+    }
+
+    /// The outputs of a padded state.
     #[inline]
-    pub fn of(&self, x: &Padded) -> [f64; WEIGHTED] {
+    pub fn of(&self, x: &[f64; P]) -> [f64; W] {
         #[cfg(target_arch = "x86_64")]
         match self.isa {
-            // SAFETY: `isa` comes from `Isa::detect`, which saw these features on this CPU.
+            // SAFETY: `isa` is `Isa::detect()` or was checked by `with_isa`: the CPU has
+            // AVX2 and FMA.
             Isa::Avx2 => return unsafe { of_avx2(self, x) },
             Isa::Portable => {}
         }
@@ -49,32 +44,36 @@ impl WeightedOutputs {
     }
 }
 
-/// [`of_body`] compiled for 256-bit vectors (one vector holds every channel).
+/// [`of_body`] compiled for 256-bit vectors (one vector holds every output).
 ///
 /// # Safety
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn of_avx2(w: &WeightedOutputs, x: &Padded) -> [f64; WEIGHTED] {
+unsafe fn of_avx2<const W: usize, const B: usize, const P: usize>(
+    w: &WeightedOutputs<W, B, P>,
+    x: &[f64; P],
+) -> [f64; W] {
     of_body(w, x)
 }
 
-/// One partial sum per filter block, added at the end (short dependency chains).
+/// One partial sum per block, added at the end (short dependency chains).
 #[inline(always)]
-fn of_body(w: &WeightedOutputs, x: &Padded) -> [f64; WEIGHTED] {
-    let mut parts = [[0.0; WEIGHTED]; BLOCKS];
+fn of_body<const W: usize, const B: usize, const P: usize>(
+    w: &WeightedOutputs<W, B, P>,
+    x: &[f64; P],
+) -> [f64; W] {
+    let mut parts = [[0.0; W]; B];
     for (b, (part, rows)) in parts.iter_mut().zip(&w.rows).enumerate() {
-        let start = block_start(b);
-        let own: &[f64; LANES] = x[start..start + LANES]
-            .try_into()
-            .expect("padded filter block");
+        let start = LANES * (1 + b);
+        let own: &Lanes = x[start..start + LANES].try_into().expect("padded block");
         for (row, &xc) in rows.iter().zip(own) {
             for (p, r) in part.iter_mut().zip(row) {
                 *p = r.mul_add(xc, *p);
             }
         }
     }
-    let mut total = [0.0; WEIGHTED];
+    let mut total = [0.0; W];
     for part in &parts {
         for (t, p) in total.iter_mut().zip(part) {
             *t += p;
@@ -85,36 +84,33 @@ fn of_body(w: &WeightedOutputs, x: &Padded) -> [f64; WEIGHTED] {
 
 #[cfg(test)]
 mod tests {
-    use super::super::step_matrices::pad;
     use super::*;
-    use crate::model::Params;
 
-    /// Agrees with filter outputs combined channel by channel, in every vector build.
+    const W: usize = 4;
+    const B: usize = 3;
+    const P: usize = LANES * (1 + B);
+
+    /// The weighted sum, bit-identical in every vector build.
     #[test]
-    fn matches_filter_outputs_combined() {
-        let plant = Plant::new(&Params::default());
-        let x: Vec<f64> = (0..plant.states())
-            .map(|i| (i as f64 * 0.91).sin())
-            .collect();
-        let filtered: Vec<f64> = plant
-            .filters
-            .iter()
-            .map(|f| {
-                f.c.iter()
-                    .zip(&x[f.start..f.end()])
-                    .map(|(c, x)| c * x)
-                    .sum()
-            })
-            .collect();
-        let w = WeightedOutputs::new(&plant);
-        let portable = of_body(&w, &pad(&plant, &x));
-        assert_eq!(portable, w.of(&pad(&plant, &x)), "{:?}", w.isa);
-        for (ch, weights) in plant.channel_weights.iter().enumerate() {
-            let expected: f64 = weights.iter().zip(&filtered).map(|(w, y)| w * y).sum();
+    fn weighted_sum_in_every_vector_build() {
+        let rows = std::array::from_fn(|b| {
+            std::array::from_fn(|i| std::array::from_fn(|w| ((b * 64 + i * 8 + w) as f64).sin()))
+        });
+        let x: [f64; P] = std::array::from_fn(|i| (i as f64 * 0.91).cos());
+        let w = WeightedOutputs::<W, B, P>::new(rows);
+        let portable = of_body(&w, &x);
+        for isa in Isa::ALL.into_iter().filter(|i| i.is_available()) {
+            let got = w.clone().with_isa(isa).of(&x);
+            assert_eq!(got.map(f64::to_bits), portable.map(f64::to_bits), "{isa:?}");
+        }
+        for (k, got) in portable.iter().enumerate() {
+            let want: f64 = (0..B)
+                .flat_map(|b| (0..LANES).map(move |i| (b, i)))
+                .map(|(b, i)| rows[b][i][k] * x[LANES * (1 + b) + i])
+                .sum();
             assert!(
-                (portable[ch] - expected).abs() <= 1e-12 * expected.abs().max(1e-9),
-                "channel {ch}: {} vs {expected}",
-                portable[ch]
+                (got - want).abs() <= 1e-12 * want.abs().max(1.0),
+                "output {k}"
             );
         }
     }

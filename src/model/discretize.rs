@@ -240,8 +240,8 @@ mod tests {
         assert!((x[0] - y[0]).abs() < 1e-10 && (x[1] - y[1]).abs() < 1e-8);
     }
 
-    /// A balanced, squared-up ladder holds the discretisations of their own lengths: two oscillators
-    /// (one stiff, one soft), two inputs, a constant forcing.
+    /// A balanced, squared-up ladder holds the discretisations of their own lengths: two
+    /// oscillators (one stiff, one soft), two inputs, a constant forcing.
     #[test]
     fn ladder_matches_direct_discretisations() {
         let a = DMatrix::from_row_slice(

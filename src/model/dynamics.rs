@@ -1,5 +1,6 @@
-//! The linear scooter dynamics of SPEC §1 as a state-space system, per tyre contact mode, with
-//! the four ISO 2631-1 weighting filters appended so one exact discretisation covers both.
+//! The linear scooter dynamics of `docs/model.md#mechanics` as a state-space system, per tyre
+//! contact mode, with the ISO 2631-1 weighting filters appended so one exact discretisation
+//! covers both.
 //!
 //! State `x = [z_body, pitch, z_wheel_front, dz_body, dpitch, dz_wheel_front, filters...]`,
 //! inputs `u = [z_road_front, z_road_rear]` with their time derivatives `u'` as a separate input.
@@ -11,8 +12,10 @@ use super::weighting::{state_space, Weighting};
 
 /// Mechanical state size (three positions, three velocities).
 pub const MECH: usize = 6;
+/// Number of weighted ISO 2631-1 channels.
+pub const CHANNEL_COUNT: usize = 4;
 /// Weighted channels, in this order: feet z (Wk), feet x (Wd), seat z (Wk), seat x (Wd).
-pub const CHANNELS: [(Site, Axis); 4] = [
+pub const CHANNELS: [(Site, Axis); CHANNEL_COUNT] = [
     (Site::Feet, Axis::Z),
     (Site::Feet, Axis::X),
     (Site::Seat, Axis::Z),
@@ -47,13 +50,24 @@ impl Axis {
     }
 }
 
-/// Which tyres touch the road: bit 0 front, bit 1 rear.
+/// Which tyres touch the road.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct ContactMode(pub u8);
+pub struct ContactMode(u8);
 
 impl ContactMode {
+    /// Neither tyre on the road.
+    pub const AIRBORNE: ContactMode = ContactMode(0);
+    /// Only the front tyre on the road.
+    pub const FRONT: ContactMode = ContactMode(1);
+    /// Only the rear tyre on the road.
+    pub const REAR: ContactMode = ContactMode(2);
     /// Both tyres on the road (the paper's linear model).
     pub const BOTH: ContactMode = ContactMode(3);
+    /// Every mode, in [`ContactMode::index`] order.
+    pub const ALL: [ContactMode; 4] = [Self::AIRBORNE, Self::FRONT, Self::REAR, Self::BOTH];
+    /// Number of modes.
+    pub const COUNT: usize = Self::ALL.len();
+
     /// Mode from the two contact flags.
     pub fn new(front: bool, rear: bool) -> Self {
         ContactMode(front as u8 | (rear as u8) << 1)
@@ -65,6 +79,18 @@ impl ContactMode {
     /// Rear tyre on the road.
     pub fn rear(self) -> bool {
         self.0 & 2 != 0
+    }
+    /// Position in [`ContactMode::ALL`].
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+    /// The code written to a saved state (the index).
+    pub fn code(self) -> u8 {
+        self.0
+    }
+    /// The mode of a code written by [`ContactMode::code`].
+    pub fn from_code(code: u8) -> Option<Self> {
+        Self::ALL.get(code as usize).copied()
     }
 }
 
@@ -94,7 +120,8 @@ pub struct OutputRow {
     pub dc: f64,
 }
 
-/// The scooter's mechanics in matrix form (SPEC §1), independent of the contact mode.
+/// The scooter's mechanics in matrix form (`docs/model.md#mechanics`), independent of the contact
+/// mode.
 #[derive(Clone, Debug)]
 pub struct Mechanics {
     mass_inv: Matrix3<f64>,
@@ -316,17 +343,32 @@ pub enum FilterInput {
 }
 
 /// The weighting filters of the coupled state. Every point acceleration is a combination of
-/// heave and pitch accelerations (SPEC §1 point kinematics), and the filters are linear, so
+/// heave and pitch accelerations (`docs/model.md#point-kinematics`), and the filters are linear, so
 /// three filters give the weighted accelerations of every point:
 /// `W[a_z(P)] = Wk[ddz] + (x_P - x_cg) Wk[ddpitch]`, `W[a_x(P)] = -(z_P - z_cg) Wd[ddpitch]`.
-pub const FILTERS: [(Weighting, FilterInput); 3] = [
+pub const FILTERS: [(Weighting, FilterInput); FILTER_COUNT] = [
     (Weighting::Wk, FilterInput::Heave),
     (Weighting::Wk, FilterInput::Pitch),
     (Weighting::Wd, FilterInput::Pitch),
 ];
 
+/// Number of weighting filters in the coupled state.
+pub const FILTER_COUNT: usize = 3;
+
+/// Index in [`CHANNELS`] of the channel of `site` on `axis`.
+pub const fn channel(site: Site, axis: Axis) -> usize {
+    let mut i = 0;
+    while i < CHANNEL_COUNT {
+        if CHANNELS[i].0 as u8 == site as u8 && CHANNELS[i].1 as u8 == axis as u8 {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("every site has a channel on every axis")
+}
+
 /// Weights of the [`FILTERS`] outputs that make the weighted acceleration of `point` on `axis`.
-pub fn filter_weights(p: &Params, point: Point, axis: Axis) -> [f64; 3] {
+pub fn filter_weights(p: &Params, point: Point, axis: Axis) -> [f64; FILTER_COUNT] {
     match axis {
         Axis::Z => [1.0, point.x - p.x_cg, 0.0],
         Axis::X => [0.0, 0.0, -(point.z - p.z_cg)],

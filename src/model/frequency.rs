@@ -12,7 +12,9 @@
 
 use nalgebra::{Complex, DMatrix, DVector};
 
-use super::dynamics::{coupled_system, Axis, ContactMode, LinearSystem, Site, CHANNELS};
+#[cfg(doc)]
+use super::dynamics::CHANNELS;
+use super::dynamics::{coupled_system, Axis, ContactMode, LinearSystem};
 use super::params::Point;
 use super::plant::Plant;
 use super::road::RoadProfile;
@@ -155,16 +157,6 @@ impl Response<'_> {
             })
             .sum()
     }
-
-    /// Complex amplitude of the weighted acceleration of `site` along `axis`
-    /// (`feet.awz`, `feet.awx`, `seat.awz`, `seat.awx`).
-    pub fn weighted_at(&self, site: Site, axis: Axis) -> Complex<f64> {
-        let channel = CHANNELS
-            .iter()
-            .position(|&c| c == (site, axis))
-            .expect("every site and axis is a channel");
-        self.weighted(channel)
-    }
 }
 
 /// Frequency-domain r.m.s. of the four weighted channels ([`CHANNELS`] order) over the
@@ -184,7 +176,7 @@ pub fn iso_rms(plant: &Plant, road: &RoadProfile, speed: f64) -> [f64; 4] {
 
 /// Frequency-domain ISO 2631-1 values at the feet over the built-in `road` at constant `speed`
 /// [m/s]: `(feet.awz_rms, feet.awx_rms, feet.a_v)`, each r.m.s. `sqrt(sum_i A_i^2 |H_i|^2 / 2)`
-/// (SPEC §4) and `a_v = sqrt(awx_rms^2 + awz_rms^2)`.
+/// (`docs/model.md#numerics`) and `a_v = sqrt(awx_rms^2 + awz_rms^2)`.
 pub fn feet_iso_rms(plant: &Plant, road: &RoadProfile, speed: f64) -> (f64, f64, f64) {
     let rms = iso_rms(plant, road, speed);
     let (z, x) = (rms[0], rms[1]);

@@ -1,7 +1,10 @@
-//! ISO 2631-1 verdicts from the weighted metrics (SPEC §3): total value, comfort category
-//! (Annex C), health index and the Annex B health guidance caution zone. Pure functions.
+//! ISO 2631-1 verdicts from the weighted metrics (`docs/model.md#comfort`, `docs/model.md#health`):
+//! total value, comfort category (Annex C), health index and the Annex B health guidance caution
+//! zone. Pure functions.
 //!
 //! ISO gives health guidance for seated people; like the paper, the FMU applies it at the feet.
+
+use super::limits;
 
 /// Total vibration value `sqrt(awx^2 + awz^2)` with k = 1 on both axes (standing person).
 pub fn total_value(awx_rms: f64, awz_rms: f64) -> f64 {
@@ -111,7 +114,9 @@ impl HealthGuidance {
     /// Check that `0 < lower_8h <= upper_8h`, both finite.
     pub fn validate(&self) -> Result<(), String> {
         let (lo, hi) = (self.lower_8h, self.upper_8h);
-        if lo.is_finite() && hi.is_finite() && lo > 0.0 && lo <= hi {
+        limits::HEALTH_LOWER_8H.check(lo)?;
+        limits::HEALTH_UPPER_8H.check(hi)?;
+        if lo <= hi {
             Ok(())
         } else {
             Err(format!(

@@ -1,6 +1,6 @@
 //! Running ISO 2631-1 metrics of weighted-acceleration channels on a fixed time grid
-//! (SPEC §3): r.m.s. since the start, VDV, MTVV (1 s linear running r.m.s., ISO 2631-1 eq. 6),
-//! peak and crest factor.
+//! (`docs/model.md#iso-metrics`): r.m.s. since the start, VDV, MTVV (1 s linear running r.m.s., ISO
+//! 2631-1 eq. 6), peak and crest factor.
 //!
 //! The simulator pushes one sample per grid point `t_k = k h`, starting with `t = 0`. Integrals
 //! use the trapezoid rule between consecutive samples, so a signal sampled at grid points gives

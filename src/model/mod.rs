@@ -6,6 +6,8 @@ pub mod discretize;
 pub mod dynamics;
 pub mod frequency;
 pub mod iso2631;
+pub mod layout;
+pub mod limits;
 pub mod metrics;
 pub mod outputs;
 pub mod params;
@@ -14,6 +16,7 @@ pub mod road;
 pub mod road_record;
 pub mod simulator;
 pub mod snapshot;
+pub mod step_cache;
 pub mod weighting;
 
 pub use outputs::Outputs;

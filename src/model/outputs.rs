@@ -1,11 +1,10 @@
 //! Everything the model reports at a communication point, computed from the simulator state.
 
-use super::dynamics::Axis;
+use super::dynamics::{channel, Axis, Site, CHANNEL_COUNT};
 use super::iso2631::{comfort_category, health_index, total_value, zone};
 use super::metrics::{crest, Channels};
 use super::params::Point;
 use super::simulator::Simulator;
-use crate::kernel::weighted::WEIGHTED;
 
 /// ISO 2631-1 results at one evaluated point (feet or seat).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -99,15 +98,15 @@ pub struct Outputs {
 
 /// ISO results of every weighted channel, including the part since the last grid sample.
 struct ChannelIso {
-    aw: [f64; WEIGHTED],
-    rms: [f64; WEIGHTED],
-    vdv: [f64; WEIGHTED],
-    mtvv: [f64; WEIGHTED],
-    crest: [f64; WEIGHTED],
+    aw: [f64; CHANNEL_COUNT],
+    rms: [f64; CHANNEL_COUNT],
+    vdv: [f64; CHANNEL_COUNT],
+    mtvv: [f64; CHANNEL_COUNT],
+    crest: [f64; CHANNEL_COUNT],
 }
 
 impl ChannelIso {
-    fn new(ch: &Channels<WEIGHTED>, aw: [f64; WEIGHTED], tail: f64) -> Self {
+    fn new(ch: &Channels<CHANNEL_COUNT>, aw: [f64; CHANNEL_COUNT], tail: f64) -> Self {
         let (rms, vdv, peak) = if tail > 0.0 {
             (
                 ch.rms_with_tail(aw, tail),
@@ -128,8 +127,9 @@ impl ChannelIso {
         }
     }
 
-    /// The point whose vertical and longitudinal channels are `z` and `x`.
-    fn point(&self, z: usize, x: usize) -> PointIso {
+    /// The results at `site`.
+    fn point(&self, site: Site) -> PointIso {
+        let (z, x) = (channel(site, Axis::Z), channel(site, Axis::X));
         PointIso {
             awz: self.aw[z],
             awx: self.aw[x],
@@ -222,8 +222,7 @@ impl Outputs {
     fn iso(&mut self, sim: &Simulator) {
         let p = sim.params();
         let iso = ChannelIso::new(sim.channels(), sim.weighted(), sim.off_grid());
-        // Channel order of CHANNELS: feet z, feet x, seat z, seat x.
-        let (feet, seat) = (iso.point(0, 1), iso.point(2, 3));
+        let (feet, seat) = (iso.point(Site::Feet), iso.point(Site::Seat));
         let health_index = health_index(feet.awx_rms, feet.awz_rms);
         let exposure = if p.health_exposure > 0.0 {
             p.health_exposure

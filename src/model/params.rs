@@ -1,10 +1,12 @@
-//! Model parameters with their SPEC defaults, and the quantities derived from them.
+//! Model parameters with their defaults (`docs/model.md#parameters`), and the quantities derived
+//! from them.
 
 use super::iso2631::HealthGuidance;
+use super::limits::{self, Limit};
 use super::road::RoadParams;
 
-/// A point of the main body, in the frame of SPEC §1 (x forward, z up, origin midway between
-/// the wheel centres).
+/// A point of the main body, in the frame of `docs/model.md#frame` (x forward, z up, origin midway
+/// between the wheel centres).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Point {
     /// Longitudinal position [m].
@@ -13,7 +15,7 @@ pub struct Point {
     pub z: f64,
 }
 
-/// Every parameter of the model (SPEC §1–§3), in SI units.
+/// Every parameter of the model (`docs/model.md#parameters`), in SI units.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
     /// Scooter frame mass [kg] (default 10.741).
@@ -116,70 +118,38 @@ impl Params {
         )
     }
 
-    /// Checks the combination of parameters; the message names the offending parameter.
+    /// Every real parameter with its limit, in variable-table order.
+    pub fn limited(&self) -> [(Limit, f64); 21] {
+        [
+            (limits::FRAME_MASS, self.frame_mass),
+            (limits::RIDER_MASS, self.rider_mass),
+            (limits::TIRE_MASS, self.tire_mass),
+            (limits::WHEELBASE, self.wheelbase),
+            (limits::X_CG, self.x_cg),
+            (limits::Z_CG, self.z_cg),
+            (limits::I_PITCH, self.i_pitch),
+            (limits::ALPHA0, self.alpha0),
+            (limits::TIRE_K, self.tire_k),
+            (limits::TIRE_D, self.tire_d),
+            (limits::SUSPENSION_K, self.suspension_k),
+            (limits::SUSPENSION_ZETA, self.suspension_zeta),
+            (limits::FEET_X, self.feet.x),
+            (limits::FEET_Z, self.feet.z),
+            (limits::SEAT_X, self.seat.x),
+            (limits::SEAT_Z, self.seat.z),
+            (limits::HANDS_X, self.hands.x),
+            (limits::HANDS_Z, self.hands.z),
+            (limits::G, self.g),
+            (limits::HEALTH_EXPOSURE, self.health_exposure),
+            (limits::STEP, self.step),
+        ]
+    }
+
+    /// Checks every parameter against its [`limits`] and their combinations; the message
+    /// names the offending parameter.
     pub fn validate(&self) -> Result<(), String> {
-        let finite = [
-            ("frame.mass", self.frame_mass),
-            ("rider.mass", self.rider_mass),
-            ("tire.mass", self.tire_mass),
-            ("geometry.wheelbase", self.wheelbase),
-            ("body.x_cg", self.x_cg),
-            ("body.z_cg", self.z_cg),
-            ("body.I_pitch", self.i_pitch),
-            ("fork.alpha0", self.alpha0),
-            ("tire.k", self.tire_k),
-            ("tire.d", self.tire_d),
-            ("suspension.k", self.suspension_k),
-            ("suspension.zeta", self.suspension_zeta),
-            ("feet.x", self.feet.x),
-            ("feet.z", self.feet.z),
-            ("seat.x", self.seat.x),
-            ("seat.z", self.seat.z),
-            ("hands.x", self.hands.x),
-            ("hands.z", self.hands.z),
-            ("g", self.g),
-            ("health.exposure", self.health_exposure),
-            ("solver.step", self.step),
-        ];
-        if let Some((name, v)) = finite.iter().find(|(_, v)| !v.is_finite()) {
-            return Err(format!("{name} = {v} is not a finite number"));
-        }
-        let positive = [
-            ("frame.mass", self.frame_mass),
-            ("rider.mass", self.rider_mass),
-            ("tire.mass", self.tire_mass),
-            ("geometry.wheelbase", self.wheelbase),
-            ("body.I_pitch", self.i_pitch),
-            ("tire.k", self.tire_k),
-            ("solver.step", self.step),
-        ];
-        if let Some((name, v)) = positive.iter().find(|(_, v)| *v <= 0.0) {
-            return Err(format!("{name} = {v} must be > 0"));
-        }
-        let non_negative = [
-            ("tire.d", self.tire_d),
-            ("suspension.k", self.suspension_k),
-            ("suspension.zeta", self.suspension_zeta),
-            ("g", self.g),
-            ("health.exposure", self.health_exposure),
-        ];
-        if let Some((name, v)) = non_negative.iter().find(|(_, v)| *v < 0.0) {
-            return Err(format!("{name} = {v} must be >= 0"));
-        }
-        // Far below any scooter, but keeps the mass and stiffness matrices well conditioned.
-        let least = [
-            ("frame.mass", self.frame_mass, 1e-3),
-            ("rider.mass", self.rider_mass, 1e-3),
-            ("tire.mass", self.tire_mass, 1e-3),
-            ("body.I_pitch", self.i_pitch, 1e-6),
-            ("tire.k", self.tire_k, 1.0),
-            // Without a front spring the body would pivot freely about the rear axle.
-            ("suspension.k", self.suspension_k, 1.0),
-        ];
-        if let Some((name, v, min)) = least.iter().find(|(_, v, min)| v < min) {
-            return Err(format!(
-                "{name} = {v} is not physical: it must be at least {min}"
-            ));
+        for (limit, value) in self.limited() {
+            limit.check(value)?;
         }
         if self.x_cg.abs() >= self.wheelbase / 2.0 {
             return Err(format!(
@@ -188,16 +158,10 @@ impl Params {
                 self.wheelbase / 2.0
             ));
         }
-        if self.alpha0.abs() >= std::f64::consts::FRAC_PI_2 {
-            return Err(format!(
-                "fork.alpha0 = {} rad must be below 90 deg from vertical",
-                self.alpha0
-            ));
-        }
         let periods = 1.0 / self.step;
-        if self.step > 0.01 || (periods - periods.round()).abs() > 1e-6 {
+        if (periods - periods.round()).abs() > 1e-6 {
             return Err(format!(
-                "solver.step = {} s must divide 1 s (for the 1 s MTVV window) and be <= 0.01 s",
+                "solver.step = {} s must divide 1 s (for the 1 s MTVV window)",
                 self.step
             ));
         }

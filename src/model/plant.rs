@@ -5,7 +5,7 @@ use nalgebra::DVector;
 
 use super::dynamics::{
     coupled_system, filter_weights, ContactMode, LinearSystem, Mechanics, RoadSample, Site,
-    CHANNELS, FILTERS, MECH,
+    CHANNELS, CHANNEL_COUNT, FILTERS, FILTER_COUNT, MECH,
 };
 use super::params::Params;
 use super::weighting::state_space;
@@ -33,21 +33,19 @@ pub struct Plant {
     pub params: Params,
     /// Mechanics in matrix form.
     pub mech: Mechanics,
-    /// Coupled continuous systems, indexed by [`ContactMode`] bits.
-    pub systems: Vec<LinearSystem>,
+    /// Coupled continuous systems, in [`ContactMode::ALL`] order.
+    systems: [LinearSystem; ContactMode::COUNT],
     /// Filter blocks in [`FILTERS`] order.
     pub filters: Vec<FilterBlock>,
     /// Per weighted channel ([`CHANNELS`] order), the weights of the filter outputs.
-    pub channel_weights: [[f64; 3]; 4],
+    pub channel_weights: [[f64; FILTER_COUNT]; CHANNEL_COUNT],
 }
 
 impl Plant {
     /// Builds the plant; the parameters must have been validated.
     pub fn new(params: &Params) -> Self {
         let mech = Mechanics::new(params);
-        let systems = (0..4)
-            .map(|m| coupled_system(&mech, ContactMode(m)))
-            .collect();
+        let systems = ContactMode::ALL.map(|m| coupled_system(&mech, m));
         let mut start = MECH;
         let filters = FILTERS
             .iter()
@@ -77,6 +75,11 @@ impl Plant {
         }
     }
 
+    /// The coupled continuous system in `mode`.
+    pub fn system(&self, mode: ContactMode) -> &LinearSystem {
+        &self.systems[mode.index()]
+    }
+
     /// Size of the coupled state.
     pub fn states(&self) -> usize {
         self.systems[0].a.nrows()
@@ -90,13 +93,6 @@ impl Plant {
         }
         let (front, rear) = self.mech.contact_forces(&x[0..3], &x[3..MECH], road);
         ContactMode::new(front > 0.0, rear > 0.0)
-    }
-
-    /// The filter block holding state `row`, if any.
-    pub fn block_of(&self, row: usize) -> Option<&FilterBlock> {
-        self.filters
-            .iter()
-            .find(|f| row >= f.start && row < f.end())
     }
 
     /// Coupled state of static equilibrium: positions on the road, everything else at rest.

@@ -3,15 +3,16 @@
 
 use std::sync::Arc;
 
-use super::dynamics::{ContactMode, RoadSample, MECH};
+use super::dynamics::{ContactMode, RoadSample, CHANNEL_COUNT, MECH};
+use super::layout::{pad, unpad, weighted_outputs, Padded, WeightedOutputs, HERMITE, PADDED};
+use super::limits;
 use super::metrics::Channels;
 use super::params::Params;
 use super::plant::Plant;
 use super::road::RoadProfile;
 use super::road_record::RoadRecord;
 use super::snapshot::{Decoder, Encoder};
-use crate::kernel::step_matrices::{pad, unpad, Padded, StepCache, HERMITE, PADDED, TICKS};
-use crate::kernel::weighted::{WeightedOutputs, WEIGHTED};
+use super::step_cache::{StepCache, TICKS};
 
 /// Halvings of a step while locating a tyre leaving or meeting the road: contact changes are
 /// resolved to `step / 2^MAX_BISECTIONS` (31 us at the default 2 ms step).
@@ -61,7 +62,7 @@ pub struct Simulator {
     weights: WeightedOutputs,
     road: RoadProfile,
     record: RoadRecord,
-    channels: Channels<WEIGHTED>,
+    channels: Channels<CHANNEL_COUNT>,
     /// The coupled state in the kernels' layout.
     x: Box<Padded>,
     /// Where a step writes the next state; swapped with `x` (pointers only) once accepted.
@@ -89,7 +90,7 @@ impl Simulator {
             x: Box::new([0.0; PADDED]),
             next: Box::new([0.0; PADDED]),
             cache: StepCache::new(),
-            weights: WeightedOutputs::new(&plant),
+            weights: weighted_outputs(&plant),
             record: RoadRecord::new(0.0, inputs.road_height),
             road,
             channels,
@@ -151,7 +152,7 @@ impl Simulator {
 
     /// The weighted accelerations of every ISO channel now, in
     /// [`super::dynamics::CHANNELS`] order.
-    pub fn weighted(&self) -> [f64; WEIGHTED] {
+    pub fn weighted(&self) -> [f64; CHANNEL_COUNT] {
         self.weights.of(&self.x)
     }
 
@@ -161,7 +162,7 @@ impl Simulator {
     }
 
     /// The ISO channels, in [`super::dynamics::CHANNELS`] order.
-    pub fn channels(&self) -> &Channels<WEIGHTED> {
+    pub fn channels(&self) -> &Channels<CHANNEL_COUNT> {
         &self.channels
     }
 
@@ -189,7 +190,7 @@ impl Simulator {
     pub fn save(&self, e: &mut Encoder) {
         e.f64(self.start_time);
         e.f64s(&self.state());
-        e.u8(self.mode.0);
+        e.u8(self.mode.code());
         save_time(e, self.now);
         save_time(e, self.segment.at);
         e.f64(self.segment.distance);
@@ -206,7 +207,7 @@ impl Simulator {
     pub fn load(params: &Params, d: &mut Decoder) -> Result<Self, String> {
         let start_time = d.f64()?;
         let x = d.f64s(1 << 12)?;
-        let mode = ContactMode(d.u8()?);
+        let mode = ContactMode::from_code(d.u8()?);
         let now = load_time(d)?;
         let at = load_time(d)?;
         let distance = d.f64()?;
@@ -214,7 +215,7 @@ impl Simulator {
         let mut sim = Simulator::new(params, inputs, start_time)?;
         let valid_time = |t: GridTime| t.frac.is_finite() && t.frac >= 0.0 && t.frac < params.step;
         if x.len() != sim.plant.states()
-            || mode.0 > 3
+            || mode.is_none()
             || !x.iter().all(|v| v.is_finite())
             || !valid_time(now)
             || !valid_time(at)
@@ -432,7 +433,7 @@ impl Simulator {
         if p.depth > 0 {
             // Inside a bisection the mode is likely to change again: look at the mechanics
             // alone (a quarter of the work) before stepping everything.
-            let mech = step.apply_mech(&self.x, &hermite);
+            let mech = step.apply_lead(&self.x, &hermite);
             let end = self.plant.contact_mode(&mech, &p.road_b);
             if p.depth < MAX_BISECTIONS && end != p.mode {
                 return self.bisect(p);
@@ -531,12 +532,8 @@ pub fn check_inputs(i: &Inputs) -> Result<(), String> {
     if let Some((name, v)) = values.iter().find(|(_, v)| !v.is_finite()) {
         return Err(format!("{name} = {v} is not a finite number"));
     }
-    if i.speed < 0.0 {
-        return Err(format!(
-            "speed = {} m/s is negative; the model rides forwards only",
-            i.speed
-        ));
-    }
+    limits::ROAD_HEIGHT.check(i.road_height)?;
+    limits::SPEED.check(i.speed)?;
     Ok(())
 }
 
@@ -570,7 +567,7 @@ mod tests {
             }
         }
         // The internal step and its halvings (one ladder), nothing else, and no more later.
-        let ladder = crate::kernel::step_matrices::PARTS.trailing_zeros() as usize + 1;
+        let ladder = crate::model::step_cache::PARTS.trailing_zeros() as usize + 1;
         assert_eq!(sim.cache.len(), held_after_warm_up);
         assert!(sim.cache.len() <= ladder, "{} matrices", sim.cache.len());
     }

@@ -1,9 +1,11 @@
-//! ISO 2631-1:1997 Annex A frequency weightings (SPEC §3): the analytic complex response
+//! ISO 2631-1:1997 Annex A frequency weightings (`docs/model.md#iso-weighting`): the analytic
+//! complex response
 //! `H = H_h * H_l * H_t * H_s` and a well-scaled continuous-time state-space realisation of it
 //! in parallel (block-diagonal) form.
 //!
-//! `Wk` (vertical, z) and `Wd` (horizontal, x). The formulas are exactly those of SPEC §3; in
-//! particular the upward step `H_s` carries no extra gain factor, so its DC gain is
+//! `Wk` (vertical, z) and `Wd` (horizontal, x). The formulas are exactly those of
+//! `docs/model.md#iso-weighting`; in particular the upward step `H_s` carries no extra gain factor,
+//! so its DC gain is
 //! `(f5/f6)^2`. `Wd` has no `H_s` stage.
 
 use nalgebra::{Complex, DMatrix, DVector, RowDVector};
@@ -31,7 +33,8 @@ pub struct UpwardStep {
     pub q6: f64,
 }
 
-/// The band-limiting and weighting parameters of the SPEC §3 table (frequencies in Hz).
+/// The band-limiting and weighting parameters of the `docs/model.md#iso-weighting` table
+/// (frequencies in Hz).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WeightingParams {
     /// High-pass corner f1 [Hz].
@@ -55,7 +58,7 @@ pub struct WeightingParams {
 }
 
 impl Weighting {
-    /// The SPEC §3 parameters of this weighting.
+    /// The `docs/model.md#iso-weighting` parameters of this weighting.
     pub fn params(self) -> WeightingParams {
         match self {
             Weighting::Wk => WeightingParams {
@@ -94,8 +97,8 @@ fn omega(f_hz: f64) -> f64 {
     2.0 * PI * f_hz
 }
 
-/// Analytic complex frequency response `H(j*2*pi*f)` = `H_h*H_l*H_t*H_s`, exactly as SPEC §3
-/// writes it.
+/// Analytic complex frequency response `H(j*2*pi*f)` = `H_h*H_l*H_t*H_s`, exactly as
+/// `docs/model.md#iso-weighting` writes it.
 pub fn response(w: Weighting, f_hz: f64) -> Complex<f64> {
     let p = w.params();
     let s = Complex::new(0.0, omega(f_hz));

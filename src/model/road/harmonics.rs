@@ -1,5 +1,5 @@
 //! The pinned harmonic grid, the ISO 8608 amplitudes and the portable phase generator
-//! (SPEC §2).
+//! (`docs/model.md#road`).
 
 use std::f64::consts::{PI, TAU};
 

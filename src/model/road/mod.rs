@@ -1,4 +1,4 @@
-//! Built-in ISO 8608 random road (SPEC §2, paper eqs. 14–19).
+//! Built-in ISO 8608 random road (`docs/model.md#road`, paper eqs. 14–19).
 //!
 //! `z(s) = sum_i A_i*sin(Omega_i*s + phi_i)` on the pinned grid `Omega_i = i*2*pi/length`, with
 //! `Phi(Omega) = phi0*(Omega/1 rad/m)^-waviness`, amplitudes by the ISO or the paper convention

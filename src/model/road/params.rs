@@ -1,10 +1,12 @@
-//! Parameters of the built-in road (SPEC §2) and their validation.
+//! Parameters of the built-in road (`docs/model.md#road`) and their validation.
 
 use std::f64::consts::PI;
 
 use super::harmonics::{index_range, MAX_HARMONIC_INDEX};
+use crate::model::limits;
 
-/// Amplitude convention of SPEC §2 (FMI Integer values pinned: 1 = Iso, 2 = Paper).
+/// Amplitude convention of `docs/model.md#road-amplitude` (FMI Integer values pinned: 1 = Iso, 2 =
+/// Paper).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AmplitudeConvention {
     /// `A_i = sqrt(2*Phi(Omega_i)*dOmega)`: the one-sided PSD of the profile is `Phi`.
@@ -50,7 +52,8 @@ pub struct RoadParams {
 }
 
 impl Default for RoadParams {
-    /// SPEC §2 defaults: an AB road (`phi0 = 2e-6`), seed 1, ISO amplitudes, 1 km period,
+    /// Defaults (`docs/model.md#road`): an AB road (`phi0 = 2e-6`), seed 1, ISO amplitudes, 1 km
+    /// period,
     /// `0.02*pi..=6*pi` rad/m, waviness 2.
     fn default() -> Self {
         Self {
@@ -68,28 +71,14 @@ impl Default for RoadParams {
 impl RoadParams {
     /// Checks the parameters; the error names the offending `road.*` variable.
     pub fn validate(&self) -> Result<(), String> {
-        for (name, value) in [
-            ("road.phi0", self.phi0),
-            ("road.length", self.length),
-            ("road.omega_min", self.omega_min),
-            ("road.omega_max", self.omega_max),
-            ("road.waviness", self.waviness),
+        for (limit, value) in [
+            (limits::ROAD_PHI0, self.phi0),
+            (limits::ROAD_LENGTH, self.length),
+            (limits::ROAD_OMEGA_MIN, self.omega_min),
+            (limits::ROAD_OMEGA_MAX, self.omega_max),
+            (limits::ROAD_WAVINESS, self.waviness),
         ] {
-            if !value.is_finite() {
-                return Err(format!("{name} must be finite, got {value}"));
-            }
-        }
-        if self.phi0 < 0.0 {
-            return Err(format!("road.phi0 must be >= 0 m3, got {}", self.phi0));
-        }
-        if self.length <= 0.0 {
-            return Err(format!("road.length must be > 0 m, got {}", self.length));
-        }
-        if self.omega_min <= 0.0 {
-            return Err(format!(
-                "road.omega_min must be > 0 rad/m, got {}",
-                self.omega_min
-            ));
+            limit.check(value)?;
         }
         if self.omega_min > self.omega_max {
             return Err(format!(

@@ -9,8 +9,9 @@ use rustfft::FftPlanner;
 
 use super::Harmonic;
 
-/// Upper bound on the grid size: 2^22 cells of 48 bytes, 192 MiB, and 128 MiB of transforms while building (reached only for
-/// `road.length*road.omega_max/(2*pi)` near `harmonics::MAX_HARMONIC_INDEX`).
+/// Upper bound on the grid size: 2^22 cells of 48 bytes, 192 MiB, and 128 MiB of transforms while
+/// building (reached only for `road.length*road.omega_max/(2*pi)` near
+/// `harmonics::MAX_HARMONIC_INDEX`).
 const MAX_NODES: usize = 1 << 22;
 
 /// Fewest nodes per period of the highest harmonic; also at least `MIN_NODES` in all.

@@ -1,0 +1,126 @@
+//! The coupled state in the kernels' padded layout: the mechanics, then each weighting
+//! filter, [`LANES`] values each (zeros after the real states), and the kernels' types for
+//! this model's sizes.
+
+use super::dynamics::{CHANNEL_COUNT, FILTER_COUNT, MECH};
+use super::plant::Plant;
+use crate::kernel::{step_matrices, weighted, LANES};
+
+/// Number of Hermite road values per step: (height, rate) x (start, end) x (front, rear).
+pub const HERMITE: usize = 8;
+/// Length of the padded state: the mechanics, then each filter, [`LANES`] values each.
+pub const PADDED: usize = LANES * (1 + FILTER_COUNT);
+
+/// The coupled state in the kernels' layout: mechanics in `0..MECH`, filter block `b` from
+/// [`block_start`]`(b)`, zeros elsewhere.
+pub type Padded = [f64; PADDED];
+
+/// Step matrices of this model's coupled system.
+pub type StepMatrices = step_matrices::StepMatrices<MECH, HERMITE, FILTER_COUNT, PADDED>;
+
+/// The weighted accelerations of every ISO channel from the padded state.
+pub type WeightedOutputs = weighted::WeightedOutputs<CHANNEL_COUNT, FILTER_COUNT, PADDED>;
+
+/// Index in the [`Padded`] state of the first value of filter block `b`.
+pub const fn block_start(b: usize) -> usize {
+    LANES * (1 + b)
+}
+
+/// The padded state of a coupled state in the plant's layout.
+pub fn pad(plant: &Plant, x: &[f64]) -> Padded {
+    assert_eq!(x.len(), plant.states(), "coupled state size");
+    let mut p = [0.0; PADDED];
+    p[..MECH].copy_from_slice(&x[..MECH]);
+    for (b, f) in plant.filters.iter().enumerate() {
+        assert!(f.c.len() <= LANES, "filter blocks fit the padded layout");
+        p[block_start(b)..block_start(b) + f.c.len()].copy_from_slice(&x[f.start..f.end()]);
+    }
+    p
+}
+
+/// The coupled state in the plant's layout of a padded state.
+pub fn unpad(plant: &Plant, p: &Padded) -> Vec<f64> {
+    let mut x = vec![0.0; plant.states()];
+    x[..MECH].copy_from_slice(&p[..MECH]);
+    for (b, f) in plant.filters.iter().enumerate() {
+        x[f.start..f.end()].copy_from_slice(&p[block_start(b)..block_start(b) + f.c.len()]);
+    }
+    x
+}
+
+/// The kernel's rows of each filter block in the plant's layout.
+fn filter_rows(plant: &Plant) -> [step_matrices::Rows; FILTER_COUNT] {
+    std::array::from_fn(|b| step_matrices::Rows {
+        start: plant.filters[b].start,
+        len: plant.filters[b].c.len(),
+    })
+}
+
+impl step_matrices::Dense for super::discretize::Discrete {
+    fn phi(&self, r: usize, c: usize) -> f64 {
+        self.phi[(r, c)]
+    }
+    fn g(&self, r: usize, j: usize) -> f64 {
+        // discretize() orders the road columns per input [u0, du0, u1, du1], inputs front,
+        // rear, which is the order of the Hermite vector.
+        self.g[(r, j)]
+    }
+    fn gc(&self, r: usize) -> f64 {
+        self.gc[r]
+    }
+}
+
+/// The kernel layout of a discretisation of `plant`'s coupled system.
+pub fn step_matrices(plant: &Plant, d: &super::discretize::Discrete) -> StepMatrices {
+    StepMatrices::new(d, &filter_rows(plant))
+}
+
+/// The weighted outputs of `plant`: per filter block and state, its part of every channel.
+pub fn weighted_outputs(plant: &Plant) -> WeightedOutputs {
+    let mut rows = [[[0.0; CHANNEL_COUNT]; LANES]; FILTER_COUNT];
+    for (b, block) in plant.filters.iter().enumerate() {
+        for (i, &c) in block.c.iter().enumerate() {
+            for (ch, w) in plant.channel_weights.iter().enumerate() {
+                rows[b][i][ch] = w[b] * c;
+            }
+        }
+    }
+    WeightedOutputs::new(rows)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::Isa;
+    use crate::model::Params;
+
+    /// Agrees with filter outputs combined channel by channel, in every vector build.
+    #[test]
+    fn matches_filter_outputs_combined() {
+        let plant = Plant::new(&Params::default());
+        let x: Vec<f64> = (0..plant.states())
+            .map(|i| (i as f64 * 0.91).sin())
+            .collect();
+        let filtered: Vec<f64> = plant
+            .filters
+            .iter()
+            .map(|f| {
+                f.c.iter()
+                    .zip(&x[f.start..f.end()])
+                    .map(|(c, x)| c * x)
+                    .sum()
+            })
+            .collect();
+        let w = weighted_outputs(&plant);
+        let portable = w.clone().with_isa(Isa::Portable).of(&pad(&plant, &x));
+        assert_eq!(portable, w.of(&pad(&plant, &x)), "{:?}", Isa::detect());
+        for (ch, weights) in plant.channel_weights.iter().enumerate() {
+            let expected: f64 = weights.iter().zip(&filtered).map(|(w, y)| w * y).sum();
+            assert!(
+                (portable[ch] - expected).abs() <= 1e-12 * expected.abs().max(1e-9),
+                "channel {ch}: {} vs {expected}",
+                portable[ch]
+            );
+        }
+    }
+}

@@ -1,0 +1,153 @@
+//! Allowed values of every parameter, defined once: the variable table declares them in
+//! modelDescription.xml and checks them on every set, and [`super::Params::validate`] checks
+//! them again for parameters given in code.
+
+/// Allowed values of a scalar (always finite).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Range {
+    /// Any finite value.
+    Any,
+    /// `>= 0`.
+    NonNegative,
+    /// `> 0`.
+    Positive,
+    /// `>= min`.
+    AtLeast(f64),
+    /// `lo <= value <= hi`.
+    Between(f64, f64),
+}
+
+impl Range {
+    /// Whether `x` is finite and allowed.
+    pub fn contains(self, x: f64) -> bool {
+        x.is_finite()
+            && match self {
+                Range::Any => true,
+                Range::NonNegative => x >= 0.0,
+                Range::Positive => x > 0.0,
+                Range::AtLeast(min) => x >= min,
+                Range::Between(lo, hi) => (lo..=hi).contains(&x),
+            }
+    }
+
+    /// The smallest and largest allowed value, where there is one (`min`/`max` in
+    /// modelDescription.xml; `> 0` is declared as `min = 0`).
+    pub fn bounds(self) -> (Option<f64>, Option<f64>) {
+        match self {
+            Range::Any => (None, None),
+            Range::NonNegative | Range::Positive => (Some(0.0), None),
+            Range::AtLeast(min) => (Some(min), None),
+            Range::Between(lo, hi) => (Some(lo), Some(hi)),
+        }
+    }
+
+    /// What an allowed value is, for messages.
+    pub fn wanted(self) -> String {
+        match self {
+            Range::Any => "a finite number".to_string(),
+            Range::NonNegative => "a finite number >= 0".to_string(),
+            Range::Positive => "a finite number > 0".to_string(),
+            Range::AtLeast(min) => format!("a finite number >= {min}"),
+            Range::Between(lo, hi) => format!("between {lo} and {hi}"),
+        }
+    }
+}
+
+/// A parameter's FMI name and allowed values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limit {
+    /// Structured FMI name.
+    pub name: &'static str,
+    /// Allowed values.
+    pub range: Range,
+}
+
+impl Limit {
+    /// `Ok` if `x` is allowed, else a message naming the parameter.
+    pub fn check(&self, x: f64) -> Result<(), String> {
+        if self.range.contains(x) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{} = {x} rejected: must be {}",
+                self.name,
+                self.range.wanted()
+            ))
+        }
+    }
+}
+
+const fn limit(name: &'static str, range: Range) -> Limit {
+    Limit { name, range }
+}
+
+/// External road height [m].
+pub const ROAD_HEIGHT: Limit = limit("road_height", Range::Any);
+/// Forward speed [m/s]: the model rides forwards only.
+pub const SPEED: Limit = limit("speed", Range::NonNegative);
+
+// Masses, inertia and stiffnesses far below any scooter are rejected: they keep the mass and
+// stiffness matrices well conditioned.
+/// Scooter frame mass [kg].
+pub const FRAME_MASS: Limit = limit("frame.mass", Range::AtLeast(1e-3));
+/// Rider mass [kg].
+pub const RIDER_MASS: Limit = limit("rider.mass", Range::AtLeast(1e-3));
+/// Mass of each wheel [kg].
+pub const TIRE_MASS: Limit = limit("tire.mass", Range::AtLeast(1e-3));
+/// Wheelbase [m].
+pub const WHEELBASE: Limit = limit("geometry.wheelbase", Range::Positive);
+/// Centre of gravity, longitudinal [m] (between the axles: checked with the wheelbase).
+pub const X_CG: Limit = limit("body.x_cg", Range::Any);
+/// Centre of gravity, height [m].
+pub const Z_CG: Limit = limit("body.z_cg", Range::Any);
+/// Pitch inertia [kg m2].
+pub const I_PITCH: Limit = limit("body.I_pitch", Range::AtLeast(1e-6));
+/// Steering column angle [rad]: below 90 deg from vertical, with a margin.
+pub const ALPHA0: Limit = limit("fork.alpha0", Range::Between(-1.5, 1.5));
+/// Tyre stiffness [N/m].
+pub const TIRE_K: Limit = limit("tire.k", Range::AtLeast(1.0));
+/// Tyre damping [N s/m].
+pub const TIRE_D: Limit = limit("tire.d", Range::NonNegative);
+/// Front suspension stiffness [N/m]: without a front spring the body would pivot freely about
+/// the rear axle.
+pub const SUSPENSION_K: Limit = limit("suspension.k", Range::AtLeast(1.0));
+/// Front suspension damping ratio [1].
+pub const SUSPENSION_ZETA: Limit = limit("suspension.zeta", Range::NonNegative);
+/// Feet point, longitudinal [m].
+pub const FEET_X: Limit = limit("feet.x", Range::Any);
+/// Feet point, height [m].
+pub const FEET_Z: Limit = limit("feet.z", Range::Any);
+/// Seat point, longitudinal [m].
+pub const SEAT_X: Limit = limit("seat.x", Range::Any);
+/// Seat point, height [m].
+pub const SEAT_Z: Limit = limit("seat.z", Range::Any);
+/// Handlebar point, longitudinal [m].
+pub const HANDS_X: Limit = limit("hands.x", Range::Any);
+/// Handlebar point, height [m].
+pub const HANDS_Z: Limit = limit("hands.z", Range::Any);
+/// Gravitational acceleration [m/s2].
+pub const G: Limit = limit("g", Range::NonNegative);
+/// Road PSD level [m3].
+pub const ROAD_PHI0: Limit = limit("road.phi0", Range::NonNegative);
+/// Road seed.
+pub const ROAD_SEED: Limit = limit("road.seed", Range::NonNegative);
+/// Road amplitude convention code.
+pub const ROAD_AMPLITUDE: Limit = limit("road.amplitude", Range::Between(1.0, 2.0));
+/// Road period [m].
+pub const ROAD_LENGTH: Limit = limit("road.length", Range::Positive);
+/// Lowest road frequency [rad/m].
+pub const ROAD_OMEGA_MIN: Limit = limit("road.omega_min", Range::Positive);
+/// Highest road frequency [rad/m].
+pub const ROAD_OMEGA_MAX: Limit = limit("road.omega_max", Range::Positive);
+/// Road waviness [1].
+pub const ROAD_WAVINESS: Limit = limit("road.waviness", Range::Any);
+/// Health exposure [s].
+pub const HEALTH_EXPOSURE: Limit = limit("health.exposure", Range::NonNegative);
+/// Lower 8 h caution bound [m/s2].
+pub const HEALTH_LOWER_8H: Limit = limit("health.lower_8h", Range::Positive);
+/// Upper 8 h caution bound [m/s2].
+pub const HEALTH_UPPER_8H: Limit = limit("health.upper_8h", Range::Positive);
+/// Health equation code.
+pub const HEALTH_EQUATION: Limit = limit("health.equation", Range::Between(1.0, 2.0));
+/// Internal step [s] (it must also divide 1 s: checked by `Params::validate`).
+pub const STEP: Limit = limit("solver.step", Range::Between(1e-5, 0.01));
