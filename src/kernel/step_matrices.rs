@@ -330,8 +330,8 @@ mod tests {
             }
             sum
         };
-        for r in 0..M {
-            assert!((out[r] - row(r, None)).abs() <= 1e-12, "leading row {r}");
+        for (r, got) in out[..M].iter().enumerate() {
+            assert!((got - row(r, None)).abs() <= 1e-12, "leading row {r}");
         }
         for (b, rows) in BLOCKS.iter().enumerate() {
             for i in 0..rows.len {
