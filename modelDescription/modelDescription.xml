@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{2f73f6f5-72aa-4eff-0d2e-66a649eacbd0}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{f1c6a090-7787-d52e-13a4-18a45019191a}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -66,13 +66,13 @@
       <Real unit="m/s" displayUnit="km/h" min="0" start="5.555555555555555"/>
     </ScalarVariable>
     <ScalarVariable name="frame.mass" valueReference="100" description="Scooter frame mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" start="10.741"/>
+      <Real unit="kg" min="0" start="10.741"/>
     </ScalarVariable>
     <ScalarVariable name="rider.mass" valueReference="101" description="Standing rider mass (rigid with the frame)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" start="71.0"/>
+      <Real unit="kg" min="0" start="71.0"/>
     </ScalarVariable>
     <ScalarVariable name="tire.mass" valueReference="102" description="Mass of each wheel (point mass)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.001" start="1.0"/>
+      <Real unit="kg" min="0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="geometry.wheelbase" valueReference="103" description="Distance between the wheel centres" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="1.083"/>
@@ -84,13 +84,13 @@
       <Real unit="m" start="0.6726"/>
     </ScalarVariable>
     <ScalarVariable name="body.I_pitch" valueReference="106" description="Pitch inertia of frame + rider about their common centre of gravity (project estimate)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="1e-6" start="17.2"/>
+      <Real unit="kg.m2" min="0" start="17.2"/>
     </ScalarVariable>
     <ScalarVariable name="fork.alpha0" valueReference="107" description="Steering column angle from vertical (project estimate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1.5" max="1.5" start="0.2617993877991494"/>
     </ScalarVariable>
     <ScalarVariable name="tire.k" valueReference="108" description="Tyre-road contact stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="1.0" start="130000.0"/>
+      <Real unit="N/m" min="0" start="130000.0"/>
     </ScalarVariable>
     <ScalarVariable name="tire.d" valueReference="109" description="Tyre-road contact damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0" start="100.0"/>
@@ -99,7 +99,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.k" valueReference="111" description="Front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="1.0" start="240000.0"/>
+      <Real unit="N/m" min="0" start="240000.0"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.zeta" valueReference="112" description="Front suspension damping ratio (paper eq. 11)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" start="0.25"/>

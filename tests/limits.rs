@@ -21,7 +21,6 @@ fn outside(range: Range) -> Vec<f64> {
         Range::Any => {}
         Range::NonNegative => v.push(below(0.0)),
         Range::Positive => v.push(0.0),
-        Range::AtLeast(min) => v.push(below(min)),
         Range::Between(lo, hi) => v.extend([below(lo), above(hi)]),
     }
     v
@@ -64,4 +63,31 @@ fn the_column_angle_and_the_step_have_one_range() {
     };
     assert_eq!(at(1.5).validate(), Ok(()));
     assert!(at(1.5 + 1e-9).validate().is_err());
+}
+
+#[test]
+fn values_below_the_physical_minimum_are_set_alone_but_refused_at_initialisation() {
+    let mut checked = 0;
+    for (limit, _) in Params::default().limited() {
+        let Some(least) = limit.least else {
+            continue;
+        };
+        let var = VARIABLES.iter().find(|v| v.name == limit.name).unwrap();
+        let Access::Parameter { set, .. } = var.access else {
+            panic!("{} is a parameter", var.name);
+        };
+        let x = least * 0.5;
+        assert_eq!(var.check(Value::Real(x)), Ok(()), "{}", var.name);
+        let mut p = Params::default();
+        set(&mut p, Value::Real(x));
+        let err = p.validate().expect_err(var.name);
+        assert!(
+            err.contains(var.name) && err.contains("not physical"),
+            "{err}"
+        );
+        set(&mut p, Value::Real(least));
+        assert_eq!(p.validate(), Ok(()), "{} = {least}", var.name);
+        checked += 1;
+    }
+    assert_eq!(checked, 6);
 }

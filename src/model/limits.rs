@@ -11,8 +11,6 @@ pub enum Range {
     NonNegative,
     /// `> 0`.
     Positive,
-    /// `>= min`.
-    AtLeast(f64),
     /// `lo <= value <= hi`.
     Between(f64, f64),
 }
@@ -25,7 +23,6 @@ impl Range {
                 Range::Any => true,
                 Range::NonNegative => x >= 0.0,
                 Range::Positive => x > 0.0,
-                Range::AtLeast(min) => x >= min,
                 Range::Between(lo, hi) => (lo..=hi).contains(&x),
             }
     }
@@ -36,7 +33,6 @@ impl Range {
         match self {
             Range::Any => (None, None),
             Range::NonNegative | Range::Positive => (Some(0.0), None),
-            Range::AtLeast(min) => (Some(min), None),
             Range::Between(lo, hi) => (Some(lo), Some(hi)),
         }
     }
@@ -47,19 +43,21 @@ impl Range {
             Range::Any => "a finite number".to_string(),
             Range::NonNegative => "a finite number >= 0".to_string(),
             Range::Positive => "a finite number > 0".to_string(),
-            Range::AtLeast(min) => format!("a finite number >= {min}"),
             Range::Between(lo, hi) => format!("between {lo} and {hi}"),
         }
     }
 }
 
-/// A parameter's FMI name and allowed values.
+/// A parameter's FMI name, allowed values, and the least value that is still physical.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Limit {
     /// Structured FMI name.
     pub name: &'static str,
-    /// Allowed values.
+    /// Allowed values, declared in modelDescription.xml and checked on every set.
     pub range: Range,
+    /// Checked when the model is built only: a value below it is allowed alone (a master may
+    /// set parameters in any order) but refused at initialisation.
+    pub least: Option<f64>,
 }
 
 impl Limit {
@@ -75,10 +73,34 @@ impl Limit {
             ))
         }
     }
+
+    /// `Ok` if `x` is at least [`Limit::least`], else a message naming the parameter.
+    pub fn check_physical(&self, x: f64) -> Result<(), String> {
+        match self.least {
+            Some(min) if x < min => Err(format!(
+                "{} = {x} is not physical: it must be at least {min}",
+                self.name
+            )),
+            _ => Ok(()),
+        }
+    }
 }
 
 const fn limit(name: &'static str, range: Range) -> Limit {
-    Limit { name, range }
+    Limit {
+        name,
+        range,
+        least: None,
+    }
+}
+
+/// A limit whose values below `least` are refused when the model is built.
+const fn physical(name: &'static str, range: Range, least: f64) -> Limit {
+    Limit {
+        name,
+        range,
+        least: Some(least),
+    }
 }
 
 /// External road height [m].
@@ -86,14 +108,14 @@ pub const ROAD_HEIGHT: Limit = limit("road_height", Range::Any);
 /// Forward speed [m/s]: the model rides forwards only.
 pub const SPEED: Limit = limit("speed", Range::NonNegative);
 
-// Masses, inertia and stiffnesses far below any scooter are rejected: they keep the mass and
-// stiffness matrices well conditioned.
+// Masses, inertia and stiffnesses far below any scooter are not physical: refused when the
+// model is built, they keep the mass and stiffness matrices well conditioned.
 /// Scooter frame mass [kg].
-pub const FRAME_MASS: Limit = limit("frame.mass", Range::AtLeast(1e-3));
+pub const FRAME_MASS: Limit = physical("frame.mass", Range::Positive, 1e-3);
 /// Rider mass [kg].
-pub const RIDER_MASS: Limit = limit("rider.mass", Range::AtLeast(1e-3));
+pub const RIDER_MASS: Limit = physical("rider.mass", Range::Positive, 1e-3);
 /// Mass of each wheel [kg].
-pub const TIRE_MASS: Limit = limit("tire.mass", Range::AtLeast(1e-3));
+pub const TIRE_MASS: Limit = physical("tire.mass", Range::Positive, 1e-3);
 /// Wheelbase [m].
 pub const WHEELBASE: Limit = limit("geometry.wheelbase", Range::Positive);
 /// Centre of gravity, longitudinal [m] (between the axles: checked with the wheelbase).
@@ -101,16 +123,16 @@ pub const X_CG: Limit = limit("body.x_cg", Range::Any);
 /// Centre of gravity, height [m].
 pub const Z_CG: Limit = limit("body.z_cg", Range::Any);
 /// Pitch inertia [kg m2].
-pub const I_PITCH: Limit = limit("body.I_pitch", Range::AtLeast(1e-6));
+pub const I_PITCH: Limit = physical("body.I_pitch", Range::Positive, 1e-6);
 /// Steering column angle [rad]: below 90 deg from vertical, with a margin.
 pub const ALPHA0: Limit = limit("fork.alpha0", Range::Between(-1.5, 1.5));
 /// Tyre stiffness [N/m].
-pub const TIRE_K: Limit = limit("tire.k", Range::AtLeast(1.0));
+pub const TIRE_K: Limit = physical("tire.k", Range::Positive, 1.0);
 /// Tyre damping [N s/m].
 pub const TIRE_D: Limit = limit("tire.d", Range::NonNegative);
 /// Front suspension stiffness [N/m]: without a front spring the body would pivot freely about
 /// the rear axle.
-pub const SUSPENSION_K: Limit = limit("suspension.k", Range::AtLeast(1.0));
+pub const SUSPENSION_K: Limit = physical("suspension.k", Range::NonNegative, 1.0);
 /// Front suspension damping ratio [1].
 pub const SUSPENSION_ZETA: Limit = limit("suspension.zeta", Range::NonNegative);
 /// Feet point, longitudinal [m].

@@ -148,8 +148,12 @@ impl Params {
     /// Checks every parameter against its [`limits`] and their combinations; the message
     /// names the offending parameter.
     pub fn validate(&self) -> Result<(), String> {
-        for (limit, value) in self.limited() {
+        let limited = self.limited();
+        for (limit, value) in limited {
             limit.check(value)?;
+        }
+        for (limit, value) in limited {
+            limit.check_physical(value)?;
         }
         if self.x_cg.abs() >= self.wheelbase / 2.0 {
             return Err(format!(
