@@ -540,6 +540,17 @@ pub fn check_inputs(i: &Inputs) -> Result<(), String> {
     Ok(())
 }
 
+/// Perturbation of a ride in progress, for measuring how nearby rides diverge.
+impl Simulator {
+    /// Adds `dv` [m/s or rad/s] to the velocity of mechanical degree of freedom `dof` (0 body
+    /// heave, 1 body pitch, 2 front wheel); the contact mode follows the new state.
+    pub fn perturb_velocity(&mut self, dof: usize, dv: f64) {
+        assert!(dof < MECH / 2, "no mechanical degree of freedom {dof}");
+        self.x[MECH / 2 + dof] += dv;
+        self.mode = self.plant.contact_mode(&self.x[..], &self.road_now);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
