@@ -9,7 +9,8 @@
 //! first reaches 1 % and 10 %. With the linear tyre (lift-off off) the twins' difference obeys
 //! a damped linear system and must not grow: the tool fails if it grows or reaches the floor.
 //!
-//! `chaos [--quick] [--seconds 60] [--seeds 8] [--threads N] [--csv FILE] [--md FILE]`
+//! `chaos [--quick] [--seconds 60] [--seeds 8] [--solver-step 0.002] [--threads N] [--csv FILE]
+//! [--md FILE] [--section NAME]` (`--section`: the marked part of the markdown file written)
 #[path = "report/mod.rs"]
 mod report;
 
@@ -61,8 +62,11 @@ struct Pair {
     comfort: f64,
 }
 
-fn params(c: &Config, seed: u64) -> Params {
-    let mut p = Params::default();
+fn params(c: &Config, seed: u64, solver_step: f64) -> Params {
+    let mut p = Params {
+        step: solver_step,
+        ..Params::default()
+    };
     p.road.phi0 = c.road.1;
     p.road.seed = seed;
     p.tire_k = c.tire_k;
@@ -70,8 +74,8 @@ fn params(c: &Config, seed: u64) -> Params {
     p
 }
 
-fn measure(c: &Config, seed: u64, seconds: f64) -> Pair {
-    let p = params(c, seed);
+fn measure(c: &Config, seed: u64, seconds: f64, solver_step: f64) -> Pair {
+    let p = params(c, seed, solver_step);
     let inputs = Inputs {
         speed: c.speed_kmh / 3.6,
         ..Default::default()
@@ -143,7 +147,7 @@ fn censored(values: &[Option<f64>], limit: f64, digits: usize) -> String {
 fn table(rows: &[(Config, Vec<Pair>)], seconds: f64) -> String {
     let mut s = String::from(
         "| road | speed km/h | tire.k N/m | diverging seeds | rate 1/s | 1 % horizon s \
-         | 10 % horizon s | contact changes 1/s | comfort index, twin vs ride |\n\
+         | 10 % horizon s | contact changes 1/s | comfort index, twin vs ride: mean / largest |\n\
          |---|---:|---:|---:|---:|---:|---:|---:|---:|\n",
     );
     for (c, pairs) in rows.iter().filter(|(c, _)| c.liftoff) {
@@ -154,14 +158,16 @@ fn table(rows: &[(Config, Vec<Pair>)], seconds: f64) -> String {
             censored(&h, seconds, 1)
         };
         let (changes, _) = mean_sd(&pairs.iter().map(|p| p.changes).collect::<Vec<_>>());
-        let worst = pairs.iter().map(|p| p.comfort).fold(0.0, f64::max);
+        let comfort: Vec<f64> = pairs.iter().map(|p| p.comfort).collect();
+        let worst = comfort.iter().copied().fold(0.0, f64::max);
+        let (typical, _) = mean_sd(&comfort);
         let rate = if diverging == 0 {
             "—".to_string()
         } else {
             censored(&rates, 0.0, 2)
         };
         s += &format!(
-            "| {} | {:.0} | {:.2e} | {}/{} | {} | {} | {} | {:.1} | {:.1e} |\n",
+            "| {} | {:.0} | {:.2e} | {}/{} | {} | {} | {} | {:.1} | {:.1e} / {:.1e} |\n",
             c.road.0,
             c.speed_kmh,
             c.tire_k,
@@ -171,6 +177,7 @@ fn table(rows: &[(Config, Vec<Pair>)], seconds: f64) -> String {
             horizon(0),
             horizon(1),
             changes,
+            typical,
             worst,
         );
     }
@@ -225,6 +232,7 @@ fn main() {
     let seconds: f64 = args.value("--seconds", if quick { 10.0 } else { 60.0 });
     let seeds: u64 = args.value("--seeds", if quick { 1 } else { 8 });
     let threads: usize = args.value("--threads", report::default_threads());
+    let solver_step: f64 = args.value("--solver-step", Params::default().step);
     let mut configs = Vec::new();
     for liftoff in [true, false] {
         for road in ROADS {
@@ -245,7 +253,9 @@ fn main() {
         .flat_map(|c| (1..=seeds).map(move |s| (*c, s)))
         .collect();
     let clock = std::time::Instant::now();
-    let pairs = parallel(&jobs, threads, |(c, s)| measure(c, *s, seconds));
+    let pairs = parallel(&jobs, threads, |(c, s)| {
+        measure(c, *s, seconds, solver_step)
+    });
     let wall = clock.elapsed().as_secs_f64();
     let rows: Vec<(Config, Vec<Pair>)> = configs
         .iter()
@@ -257,12 +267,14 @@ fn main() {
     let simulated = 2.0 * seconds * jobs.len() as f64;
     let mut md = format!(
         "Measured by `tools/chaos` ({} rides of {seconds:.0} s and their twins, seeds 1–{seeds}, \
-         {threads} threads, {wall:.0} s wall, {:.0} simulated s per wall s).\n\n\
+         internal step {:.2} ms, {threads} threads, {wall:.0} s wall, {:.0} simulated s per wall \
+         s).\n\n\
          Sanity check, lift-off off (linear tyre): in all {linear} pairs the largest separation \
          over the ride is {worst:.1e} of the r.m.s. (the fit starts at {FLOOR:.0e}), at most \
          {growth:.2} times the largest in the first 0.1 s. The largest separation within the \
          first 0.1 s of any pair is {floors:.1e}.\n\n",
         jobs.len(),
+        solver_step * 1e3,
         simulated / wall,
     );
     md += &table(&rows, seconds);
@@ -272,7 +284,8 @@ fn main() {
         f.write_all(csv(&rows).as_bytes()).expect("CSV written");
     }
     if let Some(path) = args.text("--md") {
-        report::splice(std::path::Path::new(&path), "chaos-table", &md).expect("markdown spliced");
+        let section = args.text("--section").unwrap_or("chaos-table".into());
+        report::splice(std::path::Path::new(&path), &section, &md).expect("markdown spliced");
     }
     if worst >= FLOOR || growth > LINEAR_GROWTH {
         eprintln!(

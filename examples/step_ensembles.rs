@@ -5,8 +5,8 @@
 //! and how the spread over seeds shrinks with the ride's length (see docs/chaos.md, written by
 //! `tools/step-ensembles`).
 //!
-//! `step_ensembles [--quick] [--rides 400] [--seconds 180] [--threads N] [--csv FILE]
-//! [--md FILE]`
+//! `step_ensembles [--quick] [--rides 400] [--seconds 180] [--steps one,5,2,1,0.37]
+//! [--threads N] [--csv FILE] [--md FILE]` (steps in ms; the last is the paired reference)
 #[path = "report/mod.rs"]
 mod report;
 
@@ -15,11 +15,11 @@ use std::io::Write;
 use escooter::model::{Inputs, Outputs, Params, Simulator};
 use report::{mean_sd, parallel, ride_to, Args, ROADS};
 
-/// Communication steps [s]; `None` is one step for the whole ride.
-const STEPS: [Option<f64>; 5] = [None, Some(5e-3), Some(2e-3), Some(1e-3), Some(0.37e-3)];
-/// The step whose rides also give the comfort index part-way (on the internal grid, so reading
-/// it changes nothing).
-const GRID_STEP: usize = 2;
+/// Communication steps by default, in ms (`one`: one step for the whole ride).
+const STEPS: &str = "one,5,2,1,0.37";
+/// The step whose rides also give the comfort index part-way (the internal step, so reading it
+/// changes nothing) [s].
+const GRID_STEP: f64 = 2e-3;
 /// Fractions of the ride at which the grid-step rides are read.
 const PARTS: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 0.5, 1.0];
 /// Road classes of the ensembles, by index into [`ROADS`].
@@ -36,15 +36,25 @@ fn label(step: Option<f64>) -> String {
     }
 }
 
-/// Comfort indices of one road seed at every step of [`STEPS`], and part-way at [`GRID_STEP`].
-struct Rides {
-    comfort: [f64; STEPS.len()],
-    parts: [f64; PARTS.len()],
-    /// Time each ride took [s].
-    cost: [f64; STEPS.len()],
+/// Parses a list of steps in ms, `one` for one step.
+fn parse_steps(list: &str) -> Vec<Option<f64>> {
+    list.split(',')
+        .map(|s| match s.trim() {
+            "one" => None,
+            ms => Some(ms.parse::<f64>().expect("a step in ms or `one`") * 1e-3),
+        })
+        .collect()
 }
 
-fn rides(phi0: f64, seed: u64, seconds: f64) -> Rides {
+/// Comfort indices of one road seed at every step, and part-way at [`GRID_STEP`].
+struct Rides {
+    comfort: Vec<f64>,
+    parts: [f64; PARTS.len()],
+    /// Time each ride took [s].
+    cost: Vec<f64>,
+}
+
+fn rides(phi0: f64, seed: u64, seconds: f64, steps: &[Option<f64>]) -> Rides {
     let mut p = Params::default();
     p.road.phi0 = phi0;
     p.road.seed = seed;
@@ -54,23 +64,23 @@ fn rides(phi0: f64, seed: u64, seconds: f64) -> Rides {
         ..Default::default()
     };
     let start = Simulator::new(&p, inputs, 0.0).expect("valid parameters");
-    let mut parts = [0.0; PARTS.len()];
-    let mut cost = [0.0; STEPS.len()];
-    let comfort = std::array::from_fn(|i| {
+    let mut parts = [f64::NAN; PARTS.len()];
+    let mut cost = Vec::new();
+    let mut comfort = Vec::new();
+    for &step in steps {
         let clock = std::time::Instant::now();
         let mut sim = start.clone();
-        if i == GRID_STEP {
+        if step == Some(GRID_STEP) {
             for (part, f) in parts.iter_mut().zip(PARTS) {
-                ride_to(&mut sim, f * seconds, STEPS[i]);
+                ride_to(&mut sim, f * seconds, step);
                 *part = Outputs::of(&sim).comfort_index;
             }
         } else {
-            ride_to(&mut sim, seconds, STEPS[i]);
+            ride_to(&mut sim, seconds, step);
         }
-        let c = Outputs::of(&sim).comfort_index;
-        cost[i] = clock.elapsed().as_secs_f64();
-        c
-    });
+        comfort.push(Outputs::of(&sim).comfort_index);
+        cost.push(clock.elapsed().as_secs_f64());
+    }
     Rides {
         comfort,
         parts,
@@ -86,16 +96,21 @@ fn mean_se(xs: &[f64]) -> (f64, f64) {
 
 /// The report of one road: its markdown and whether the targets (every pairwise difference
 /// within 3 combined standard errors, the largest below 0.5 %) are met.
-fn road_report(name: &str, ensemble: &[Rides], seconds: f64) -> (String, bool) {
+fn road_report(
+    name: &str,
+    ensemble: &[Rides],
+    seconds: f64,
+    steps: &[Option<f64>],
+) -> (String, bool) {
     let column = |i: usize| ensemble.iter().map(|r| r.comfort[i]).collect::<Vec<_>>();
-    let stats: Vec<(f64, f64)> = (0..STEPS.len()).map(|i| mean_se(&column(i))).collect();
-    let reference = STEPS.len() - 1;
+    let stats: Vec<(f64, f64)> = (0..steps.len()).map(|i| mean_se(&column(i))).collect();
+    let reference = steps.len() - 1;
     let mut s = format!(
         "**{name}** ({} rides of {seconds:.0} s at {SPEED_KMH:.0} km/h, lift-off on)\n\n\
          | step | mean comfort index m/s2 | s.e. | s.d. / mean | paired vs {}: mean ± s.e. \
          | rides that differ by > 1e-6 |\n|---|---:|---:|---:|---:|---:|\n",
         ensemble.len(),
-        label(STEPS[reference]),
+        label(steps[reference]),
     );
     for (i, &(m, se)) in stats.iter().enumerate() {
         let rel: Vec<f64> = ensemble
@@ -107,7 +122,7 @@ fn road_report(name: &str, ensemble: &[Rides], seconds: f64) -> (String, bool) {
         let sd = se * (ensemble.len() as f64).sqrt();
         s += &format!(
             "| {} | {m:.5} | {se:.5} | {:.2} % | {:+.3} % ± {:.3} % | {moved}/{} |\n",
-            label(STEPS[i]),
+            label(steps[i]),
             100.0 * sd / m,
             100.0 * dm,
             100.0 * dse,
@@ -116,15 +131,15 @@ fn road_report(name: &str, ensemble: &[Rides], seconds: f64) -> (String, bool) {
     }
     s += "\nPairwise: difference of the means in combined standard errors \
           (relative difference)\n\n|   |";
-    for h in &STEPS[1..] {
+    for h in &steps[1..] {
         s += &format!(" {} |", label(*h));
     }
     s += "\n|---|";
-    s += &"---:|".repeat(STEPS.len() - 1);
+    s += &"---:|".repeat(steps.len() - 1);
     s += "\n";
     let (mut worst_z, mut worst_rel) = (0.0f64, 0.0f64);
-    for (i, &(mi, sei)) in stats.iter().enumerate().take(STEPS.len() - 1) {
-        s += &format!("| {} |", label(STEPS[i]));
+    for (i, &(mi, sei)) in stats.iter().enumerate().take(steps.len() - 1) {
+        s += &format!("| {} |", label(steps[i]));
         for (j, &(mj, sej)) in stats.iter().enumerate().skip(1) {
             if j <= i {
                 s += " |";
@@ -156,7 +171,7 @@ fn length_report(ensembles: &[(&str, Vec<Rides>)], seconds: f64) -> String {
          interval of the mean of ±1 % and ±0.5 %: `(1.96 s.d. / (p mean))^2`)\n\n\
          | road | ride s | distance m | s.d. / mean | rides for ±1 % | rides for ±0.5 % |\n\
          |---|---:|---:|---:|---:|---:|\n",
-        label(STEPS[GRID_STEP])
+        label(Some(GRID_STEP))
     );
     for (name, ensemble) in ensembles {
         for (k, f) in PARTS.iter().enumerate() {
@@ -178,17 +193,17 @@ fn length_report(ensembles: &[(&str, Vec<Rides>)], seconds: f64) -> String {
 }
 
 /// What the rides cost: simulated seconds per second of one thread, per road and step.
-fn cost_report(ensembles: &[(&str, Vec<Rides>)], seconds: f64) -> String {
+fn cost_report(ensembles: &[(&str, Vec<Rides>)], seconds: f64, steps: &[Option<f64>]) -> String {
     let mut s = String::from("Cost: simulated s per s of one thread\n\n| road |");
-    for h in STEPS {
-        s += &format!(" {} |", label(h));
+    for h in steps {
+        s += &format!(" {} |", label(*h));
     }
     s += "\n|---|";
-    s += &"---:|".repeat(STEPS.len());
+    s += &"---:|".repeat(steps.len());
     s += "\n";
     for (name, ensemble) in ensembles {
         s += &format!("| {name} |");
-        for i in 0..STEPS.len() {
+        for i in 0..steps.len() {
             let spent: f64 = ensemble.iter().map(|r| r.cost[i]).sum();
             s += &format!(" {:.0} |", seconds * ensemble.len() as f64 / spent);
         }
@@ -203,36 +218,46 @@ fn main() {
     let n: u64 = args.value("--rides", if quick { 16 } else { 400 });
     let seconds: f64 = args.value("--seconds", if quick { 20.0 } else { 180.0 });
     let threads: usize = args.value("--threads", report::default_threads());
+    let steps = parse_steps(&args.text("--steps").unwrap_or(STEPS.into()));
     let jobs: Vec<(usize, u64)> = ENSEMBLE_ROADS
         .iter()
         .flat_map(|&r| (1..=n).map(move |s| (r, s)))
         .collect();
     let clock = std::time::Instant::now();
-    let results = parallel(&jobs, threads, |&(r, s)| rides(ROADS[r].1, s, seconds));
+    let results = parallel(&jobs, threads, |&(r, s)| {
+        rides(ROADS[r].1, s, seconds, &steps)
+    });
     let wall = clock.elapsed().as_secs_f64();
-    let mut grouped: Vec<(&str, Vec<Rides>)> =
-        ENSEMBLE_ROADS.iter().map(|&r| (ROADS[r].0, Vec::new())).collect();
+    let mut grouped: Vec<(&str, Vec<Rides>)> = ENSEMBLE_ROADS
+        .iter()
+        .map(|&r| (ROADS[r].0, Vec::new()))
+        .collect();
     for (&(r, _), rides) in jobs.iter().zip(results) {
-        let k = ENSEMBLE_ROADS.iter().position(|&x| x == r).expect("road of a job");
+        let k = ENSEMBLE_ROADS
+            .iter()
+            .position(|&x| x == r)
+            .expect("road of a job");
         grouped[k].1.push(rides);
     }
-    let simulated = seconds * (jobs.len() * STEPS.len()) as f64;
+    let simulated = seconds * (jobs.len() * steps.len()) as f64;
     let mut md = format!(
         "Measured by `tools/step-ensembles` ({} rides of {seconds:.0} s on {threads} threads: \
          {wall:.0} s wall, {:.0} simulated s per wall s; road seeds 1–{n}).\n\n",
-        jobs.len() * STEPS.len(),
+        jobs.len() * steps.len(),
         simulated / wall
     );
     let mut all_met = true;
     for (name, ensemble) in &grouped {
-        let (text, met) = road_report(name, ensemble, seconds);
+        let (text, met) = road_report(name, ensemble, seconds, &steps);
         md += &text;
         md += "\n";
         all_met &= met;
     }
-    md += &length_report(&grouped, seconds);
-    md += "\n";
-    md += &cost_report(&grouped, seconds);
+    if steps.contains(&Some(GRID_STEP)) {
+        md += &length_report(&grouped, seconds);
+        md += "\n";
+    }
+    md += &cost_report(&grouped, seconds, &steps);
     println!("{md}");
     println!(
         "targets {} on every road",
@@ -242,7 +267,7 @@ fn main() {
         let mut out = String::from("road,seed,step,comfort_index\n");
         for (name, ensemble) in &grouped {
             for (seed, r) in ensemble.iter().enumerate() {
-                for (h, c) in STEPS.iter().zip(r.comfort) {
+                for (h, c) in steps.iter().zip(&r.comfort) {
                     let step = h.map_or("one".to_string(), |h| format!("{h:e}"));
                     out += &format!("{name},{},{step},{c:e}\n", seed + 1);
                 }

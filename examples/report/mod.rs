@@ -59,7 +59,11 @@ pub fn slope(x: &[f64], y: &[f64]) -> f64 {
 }
 
 /// Runs `work` on every job on `threads` threads; results in job order.
-pub fn parallel<J: Sync, R: Send>(jobs: &[J], threads: usize, work: impl Fn(&J) -> R + Sync) -> Vec<R> {
+pub fn parallel<J: Sync, R: Send>(
+    jobs: &[J],
+    threads: usize,
+    work: impl Fn(&J) -> R + Sync,
+) -> Vec<R> {
     let next = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<R>>> = Mutex::new((0..jobs.len()).map(|_| None).collect());
     std::thread::scope(|s| {
@@ -119,9 +123,15 @@ impl Args {
 /// at `path` with `body` (the markers stay, so the tool can rerun).
 pub fn splice(path: &Path, name: &str, body: &str) -> Result<(), String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let (begin, end) = (format!("<!-- begin {name} -->"), format!("<!-- end {name} -->"));
+    let (begin, end) = (
+        format!("<!-- begin {name} -->"),
+        format!("<!-- end {name} -->"),
+    );
     let (Some(a), Some(b)) = (text.find(&begin), text.find(&end)) else {
-        return Err(format!("{} lacks the markers {begin} .. {end}", path.display()));
+        return Err(format!(
+            "{} lacks the markers {begin} .. {end}",
+            path.display()
+        ));
     };
     if b < a {
         return Err(format!("{}: {end} before {begin}", path.display()));
