@@ -50,7 +50,7 @@ fn parse_steps(list: &str) -> Vec<Option<f64>> {
 struct Rides {
     comfort: Vec<f64>,
     parts: [f64; PARTS.len()],
-    /// Time each ride took [s].
+    /// CPU time each ride took [s].
     cost: Vec<f64>,
 }
 
@@ -68,18 +68,20 @@ fn rides(phi0: f64, seed: u64, seconds: f64, steps: &[Option<f64>]) -> Rides {
     let mut cost = Vec::new();
     let mut comfort = Vec::new();
     for &step in steps {
-        let clock = std::time::Instant::now();
+        let clock = report::thread_cpu_seconds();
         let mut sim = start.clone();
         if step == Some(GRID_STEP) {
             for (part, f) in parts.iter_mut().zip(PARTS) {
-                ride_to(&mut sim, f * seconds, step);
+                // On the grid, so that the rest of the ride stays on it.
+                let end = (f * seconds / GRID_STEP).round() * GRID_STEP;
+                ride_to(&mut sim, end, step);
                 *part = Outputs::of(&sim).comfort_index;
             }
         } else {
             ride_to(&mut sim, seconds, step);
         }
         comfort.push(Outputs::of(&sim).comfort_index);
-        cost.push(clock.elapsed().as_secs_f64());
+        cost.push(report::thread_cpu_seconds() - clock);
     }
     Rides {
         comfort,
@@ -192,9 +194,9 @@ fn length_report(ensembles: &[(&str, Vec<Rides>)], seconds: f64) -> String {
     s
 }
 
-/// What the rides cost: simulated seconds per second of one thread, per road and step.
+/// What the rides cost: simulated seconds per CPU second, per road and step.
 fn cost_report(ensembles: &[(&str, Vec<Rides>)], seconds: f64, steps: &[Option<f64>]) -> String {
-    let mut s = String::from("Cost: simulated s per s of one thread\n\n| road |");
+    let mut s = String::from("Cost: simulated s per CPU s (one thread)\n\n| road |");
     for h in steps {
         s += &format!(" {} |", label(*h));
     }

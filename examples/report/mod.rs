@@ -84,6 +84,18 @@ pub fn parallel<J: Sync, R: Send>(
         .collect()
 }
 
+/// CPU time this thread has used [s]: what a ride costs, whatever else the machine runs.
+pub fn thread_cpu_seconds() -> f64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `t` is a valid, writable timespec; the clock id is a constant of the platform.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    assert_eq!(rc, 0, "the thread CPU clock is available");
+    t.tv_sec as f64 + 1e-9 * t.tv_nsec as f64
+}
+
 /// Threads to use: the machine's cores unless `--threads N` says otherwise.
 pub fn default_threads() -> usize {
     std::thread::available_parallelism().map_or(1, |n| n.get())
