@@ -253,10 +253,14 @@ fn main() {
         .flat_map(|c| (1..=seeds).map(move |s| (*c, s)))
         .collect();
     let clock = std::time::Instant::now();
-    let pairs = parallel(&jobs, threads, |(c, s)| {
-        measure(c, *s, seconds, solver_step)
+    let timed = parallel(&jobs, threads, |(c, s)| {
+        let cpu = report::thread_cpu_seconds();
+        let pair = measure(c, *s, seconds, solver_step);
+        (pair, report::thread_cpu_seconds() - cpu)
     });
     let wall = clock.elapsed().as_secs_f64();
+    let cpu: f64 = timed.iter().map(|(_, t)| t).sum();
+    let pairs: Vec<Pair> = timed.into_iter().map(|(p, _)| p).collect();
     let rows: Vec<(Config, Vec<Pair>)> = configs
         .iter()
         .zip(pairs.chunks(seeds as usize))
@@ -267,15 +271,15 @@ fn main() {
     let simulated = 2.0 * seconds * jobs.len() as f64;
     let mut md = format!(
         "Measured by `tools/chaos` ({} rides of {seconds:.0} s and their twins, seeds 1–{seeds}, \
-         internal step {:.2} ms, {threads} threads, {wall:.0} s wall, {:.0} simulated s per wall \
-         s).\n\n\
+         internal step {:.2} ms; {cpu:.0} CPU s, {:.0} simulated s per CPU s; {wall:.0} s wall \
+         on {threads} thread(s)).\n\n\
          Sanity check, lift-off off (linear tyre): in all {linear} pairs the largest separation \
          over the ride is {worst:.1e} of the r.m.s. (the fit starts at {FLOOR:.0e}), at most \
          {growth:.2} times the largest in the first 0.1 s. The largest separation within the \
          first 0.1 s of any pair is {floors:.1e}.\n\n",
         jobs.len(),
         solver_step * 1e3,
-        simulated / wall,
+        simulated / cpu,
     );
     md += &table(&rows, seconds);
     println!("{md}");

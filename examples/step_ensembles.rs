@@ -230,6 +230,7 @@ fn main() {
         rides(ROADS[r].1, s, seconds, &steps)
     });
     let wall = clock.elapsed().as_secs_f64();
+    let cpu: f64 = results.iter().flat_map(|r| &r.cost).sum();
     let mut grouped: Vec<(&str, Vec<Rides>)> = ENSEMBLE_ROADS
         .iter()
         .map(|&r| (ROADS[r].0, Vec::new()))
@@ -243,10 +244,11 @@ fn main() {
     }
     let simulated = seconds * (jobs.len() * steps.len()) as f64;
     let mut md = format!(
-        "Measured by `tools/step-ensembles` ({} rides of {seconds:.0} s on {threads} threads: \
-         {wall:.0} s wall, {:.0} simulated s per wall s; road seeds 1–{n}).\n\n",
+        "Measured by `tools/step-ensembles` ({} rides of {seconds:.0} s, road seeds 1–{n}: \
+         {cpu:.0} CPU s, {:.0} simulated s per CPU s; {wall:.0} s wall on {threads} \
+         thread(s)).\n\n",
         jobs.len() * steps.len(),
-        simulated / wall
+        simulated / cpu
     );
     let mut all_met = true;
     for (name, ensemble) in &grouped {
