@@ -4,7 +4,7 @@ per tyre stiffness, tyre lift-off on. Error bars: the standard deviation over ro
 Where only some seeds parted within the ride the marker is open; where none did, a triangle at
 the ride's length marks "longer than the ride".
 
-    python tools/plot_chaos.py out/chaos.csv docs/chaos.png [--seconds 60]
+    python -m escooter_tools.plot_chaos out/chaos.csv docs/chaos.png [--seconds 60]
 """
 
 from __future__ import annotations
@@ -15,9 +15,10 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.axes import Axes
 
 ROADS = ["AB", "BC", "CD", "DE", "EF"]
 
@@ -30,7 +31,7 @@ def summary(group: pd.DataFrame, column: str) -> tuple[float, float, int]:
     return float(values.mean()), float(values.std(ddof=1)) if values.size > 1 else 0.0, values.size
 
 
-def panel(ax, data: pd.DataFrame, column: str, limit: float | None) -> None:
+def panel(ax: Axes, data: pd.DataFrame, column: str, limit: float | None) -> None:
     x = np.arange(len(ROADS))
     stiffnesses = sorted(data["tire_k"].unique())
     for i, k in enumerate(stiffnesses):
