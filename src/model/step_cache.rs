@@ -1,6 +1,8 @@
 //! A per-instance cache of the step matrices: steps of whole parts of the internal step in
 //! every contact mode, found in O(1), and other partial steps in a small cache.
 
+use std::collections::HashMap;
+
 use super::discretize::{discretize, discretize_ladder};
 use super::dynamics::ContactMode;
 use super::layout::{step_matrices, StepMatrices};
@@ -37,14 +39,20 @@ pub struct StepCache {
     /// `[mode * (PARTS + 1) + k]`: a step of `k / PARTS` of the internal step.
     parts: Vec<Option<Box<StepMatrices>>>,
     partial: Vec<(ContactMode, u64, Box<StepMatrices>)>,
+    /// Where each entry of `partial` is, by mode and length in ticks.
+    index: HashMap<(ContactMode, u64), usize>,
+    /// The entry of `partial` replaced next once it is full (oldest first).
+    evict: usize,
     /// Index in `partial` of the last hit: a master with a fixed off-grid step asks for the
     /// same few lengths in turn.
     last_hit: usize,
 }
 
-/// Other partial steps remembered: the few lengths a master with a fixed off-grid step cycles
-/// through, and their bisections.
-const PARTIAL_CACHE: usize = 64;
+/// Other partial steps remembered: the lengths a master with a fixed off-grid step cycles
+/// through, and their bisections. A 0.37 ms step against the 2 ms grid repeats after 37 cells,
+/// and with lift-off on a rough road each of its pieces is bisected in up to four modes: some
+/// two thousand lengths, which must all stay, or nearly every piece recomputes its matrices.
+const PARTIAL_CACHE: usize = 4096;
 
 impl Default for StepCache {
     fn default() -> Self {
@@ -60,6 +68,8 @@ impl StepCache {
                 .take(ContactMode::COUNT * (PARTS as usize + 1))
                 .collect(),
             partial: Vec::new(),
+            index: HashMap::new(),
+            evict: 0,
             last_hit: 0,
         }
     }
@@ -138,21 +148,28 @@ impl StepCache {
     /// Matrices of a step of `key` ticks, not a whole number of parts.
     #[inline(never)]
     fn partial(&mut self, plant: &Plant, mode: ContactMode, key: u64) -> &StepMatrices {
-        let matches = |e: &(ContactMode, u64, Box<StepMatrices>)| e.0 == mode && e.1 == key;
-        let hit = match self.partial.get(self.last_hit) {
-            Some(e) if matches(e) => Some(self.last_hit),
-            _ => self.partial.iter().position(matches),
+        let last = self.partial.get(self.last_hit);
+        let hit = match last {
+            Some(e) if e.0 == mode && e.1 == key => Some(self.last_hit),
+            _ => self.index.get(&(mode, key)).copied(),
         };
         let index = match hit {
             Some(i) => i,
             None => {
                 let h = key as f64 / TICKS * plant.params.step;
-                if self.partial.len() == PARTIAL_CACHE {
-                    self.partial.remove(0);
-                }
-                let m = Box::new(self::step(plant, mode, h));
-                self.partial.push((mode, key, m));
-                self.partial.len() - 1
+                let entry = (mode, key, Box::new(self::step(plant, mode, h)));
+                let i = if self.partial.len() < PARTIAL_CACHE {
+                    self.partial.push(entry);
+                    self.partial.len() - 1
+                } else {
+                    let i = self.evict;
+                    self.evict = (i + 1) % PARTIAL_CACHE;
+                    let old = std::mem::replace(&mut self.partial[i], entry);
+                    self.index.remove(&(old.0, old.1));
+                    i
+                };
+                self.index.insert((mode, key), i);
+                i
             }
         };
         self.last_hit = index;
@@ -274,5 +291,39 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Every partial length up to the capacity stays cached (no recomputation when a master's
+    /// step pattern cycles through many lengths), and beyond it the oldest ones give way.
+    #[test]
+    fn partial_lengths_stay_cached_up_to_the_capacity() {
+        let plant = Plant::new(&Params::default());
+        let mut cache = StepCache::new();
+        let h = plant.params.step;
+        // Lengths off the k/PARTS grid: 1/PARTS of a step plus a tick per entry.
+        let length = |i: usize| (1.0 + (i + 1) as f64 / (TICKS / PARTS as f64)) / PARTS as f64 * h;
+        let key = |c: &StepCache, i: usize| {
+            c.index.contains_key(&(ContactMode::BOTH, {
+                let ticks = length(i) / h * TICKS;
+                (ticks + 0.5) as u64
+            }))
+        };
+        for i in 0..PARTIAL_CACHE {
+            cache.get(&plant, ContactMode::BOTH, length(i));
+        }
+        assert_eq!(cache.len(), PARTIAL_CACHE);
+        assert!((0..PARTIAL_CACHE).all(|i| key(&cache, i)));
+        for i in (0..PARTIAL_CACHE).rev() {
+            cache.get(&plant, ContactMode::BOTH, length(i));
+        }
+        assert_eq!(
+            cache.len(),
+            PARTIAL_CACHE,
+            "a cached length was computed again"
+        );
+        cache.get(&plant, ContactMode::BOTH, length(PARTIAL_CACHE));
+        assert_eq!(cache.len(), PARTIAL_CACHE);
+        assert!(!key(&cache, 0), "the oldest entry gives way");
+        assert!(key(&cache, 1) && key(&cache, PARTIAL_CACHE));
     }
 }
