@@ -8,6 +8,7 @@ use super::slave::*;
 use escooter::fmi2::abi::*;
 use escooter::fmi2::ffi::*;
 use escooter::fmi2::guard;
+use escooter::fmi2::instance::Scooter;
 use escooter::fmi2::model_description::guid;
 use escooter::fmi2::state_machine::{allowed, Call, State};
 use escooter::fmi2::variables::VARIABLES;
@@ -23,7 +24,9 @@ struct Machine {
 }
 
 fn state_of(c: fmi2Component) -> State {
-    unsafe { guard::instance(c) }.expect("live").state()
+    unsafe { guard::instance::<Scooter>(c) }
+        .expect("live")
+        .state()
 }
 
 impl Machine {

@@ -4,11 +4,33 @@ use std::ffi::CStr;
 
 use super::ffi::*;
 use super::guard::{out, slice, slice_mut, slice_mut_up_to, slice_up_to, worst};
-use super::instance::{CallResult, Failure, Instance, Snapshot};
 use super::logging::Logger;
-use super::model_description::guid;
-use super::serialize::{deserialize, serialize};
-use super::variables::{Kind, Value};
+use super::slave::{file_uri_path, CallResult, Failure, Instance, Slave};
+use super::value::{Kind, Value};
+
+/// The Real in a value read from a Real variable.
+pub fn real_of(v: Value) -> fmi2Real {
+    match v {
+        Value::Real(x) => x,
+        _ => unreachable!("Real variables hold reals"),
+    }
+}
+
+/// The Integer in a value read from an Integer variable.
+pub fn integer_of(v: Value) -> fmi2Integer {
+    match v {
+        Value::Integer(i) => i,
+        _ => unreachable!("Integer variables hold integers"),
+    }
+}
+
+/// The Boolean in a value read from a Boolean variable.
+pub fn boolean_of(v: Value) -> fmi2Boolean {
+    match v {
+        Value::Boolean(b) => b as fmi2Boolean,
+        _ => unreachable!("Boolean variables hold booleans"),
+    }
+}
 
 /// Marks FMU-state boxes handed to the master.
 pub const STATE_MAGIC: u64 = 0x73_74_61_74_65_5f_65_73; // "state_es"
@@ -16,9 +38,9 @@ pub const STATE_MAGIC: u64 = 0x73_74_61_74_65_5f_65_73; // "state_es"
 /// An FMU state as handed to the master; `magic` leads so that checking a foreign pointer reads
 /// no more than its first word.
 #[repr(C)]
-pub struct StateBox {
+pub struct StateBox<M: Slave> {
     magic: u64,
-    snapshot: Snapshot,
+    snapshot: M::Snapshot,
 }
 
 /// A string argument, or None if null or not UTF-8.
@@ -38,10 +60,11 @@ pub unsafe fn string_arg<'a>(s: fmi2String) -> Option<&'a str> {
 ///
 /// # Safety
 /// Pointer arguments must be null or valid as the FMI standard describes.
-pub unsafe fn instantiate(
+pub unsafe fn instantiate<M: Slave>(
     name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
+    resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
@@ -55,7 +78,7 @@ pub unsafe fn instantiate(
         functions.logger,
         functions.componentEnvironment,
         if given_name.is_empty() {
-            "escooter"
+            M::MODEL_IDENTIFIER
         } else {
             given_name
         },
@@ -75,25 +98,27 @@ pub unsafe fn instantiate(
     }
     // SAFETY: `fmu_guid` is null or a NUL-terminated string (FMI 2.0).
     match unsafe { string_arg(fmu_guid) } {
-        Some(g) if g == guid() => {}
+        Some(g) if g == M::guid() => {}
         g => {
             return refuse(format!(
                 "GUID {:?} does not match this binary's {} (modelDescription.xml and binary from different builds?)",
                 g.unwrap_or("(null)"),
-                guid()
+                M::guid()
             ))
         }
     }
+    // SAFETY: `resource_location` is null or a NUL-terminated string (FMI 2.0).
+    let resources = unsafe { string_arg(resource_location) }.and_then(file_uri_path);
     logger.log(fmi2OK, "fmi2Instantiate: instance created");
-    Box::into_raw(Box::new(Instance::new(logger))) as fmi2Component
+    Box::into_raw(Box::new(Instance::<M>::new(logger, resources.as_deref()))) as fmi2Component
 }
 
 /// fmi2SetDebugLogging.
 ///
 /// # Safety
 /// `categories` must point to `n` strings when not null.
-pub unsafe fn set_debug_logging(
-    i: &mut Instance,
+pub unsafe fn set_debug_logging<M: Slave>(
+    i: &mut Instance<M>,
     on: fmi2Boolean,
     n: usize,
     categories: *const fmi2String,
@@ -117,8 +142,8 @@ pub unsafe fn set_debug_logging(
 }
 
 /// fmi2SetupExperiment.
-pub fn setup_experiment(
-    i: &mut Instance,
+pub fn setup_experiment<M: Slave>(
+    i: &mut Instance<M>,
     _tolerance_defined: fmi2Boolean,
     _tolerance: f64,
     start: f64,
@@ -126,15 +151,16 @@ pub fn setup_experiment(
     stop: f64,
 ) -> CallResult {
     // The grid is exact to the model's own accuracy: a requested tolerance changes nothing.
-    i.setup_experiment(start, (stop_defined != fmi2False).then_some(stop))
+    i.model
+        .setup_experiment(start, (stop_defined != fmi2False).then_some(stop))
 }
 
 /// fmi2GetReal/Integer/Boolean: reads each value reference.
 ///
 /// # Safety
 /// `vr` and `out` must hold `n` elements when not null.
-pub unsafe fn get<T>(
-    i: &mut Instance,
+pub unsafe fn get<M: Slave, T>(
+    i: &mut Instance<M>,
     kind: Kind,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -144,7 +170,7 @@ pub unsafe fn get<T>(
     // SAFETY: `vr` and `out` hold `n` elements when not null (the caller's contract).
     let (vrs, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(out, n, "value")?) };
     for (o, &r) in out.iter_mut().zip(vrs) {
-        *o = convert(i.get(kind, r)?);
+        *o = convert(i.model.get(kind, r)?);
     }
     Ok(fmi2OK)
 }
@@ -153,8 +179,8 @@ pub unsafe fn get<T>(
 ///
 /// # Safety
 /// `vr` and `values` must hold `n` elements when not null.
-pub unsafe fn set<T: Copy>(
-    i: &mut Instance,
+pub unsafe fn set<M: Slave, T: Copy>(
+    i: &mut Instance<M>,
     kind: Kind,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -165,31 +191,72 @@ pub unsafe fn set<T: Copy>(
     let (vrs, values) = unsafe { (slice(vr, n, "vr")?, slice(values, n, "value")?) };
     let mut status = fmi2OK;
     for (&r, &v) in vrs.iter().zip(values) {
-        status = worst(status, i.set(kind, r, convert(v))?);
+        status = worst(status, i.model.set(kind, r, convert(v))?);
     }
     Ok(status)
 }
 
-/// fmi2GetString/fmi2SetString: the model has no String variables.
+/// fmi2GetString: reads each value reference; the strings live until the next call.
 ///
 /// # Safety
-/// `vr` must hold `n` elements when not null.
-pub unsafe fn strings(vr: *const fmi2ValueReference, n: usize) -> CallResult {
+/// `vr` and `out` must hold `n` elements when not null.
+pub unsafe fn get_strings<M: Slave>(
+    i: &mut Instance<M>,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    out: *mut fmi2String,
+) -> CallResult {
     // SAFETY: `vr` holds `n` elements when not null (the caller's contract).
-    match unsafe { slice(vr, n, "vr") }?.first() {
-        None => Ok(fmi2OK),
-        Some(r) => Err(Failure::error(format!(
-            "no String variable has value reference {r}"
-        ))),
+    let vrs = unsafe { slice(vr, n, "vr") }?;
+    if vrs.is_empty() {
+        return Ok(fmi2OK);
     }
+    // The texts are read before `out` is checked, so a model without String variables names
+    // the value reference rather than the array.
+    let mut texts = Vec::with_capacity(n);
+    for &r in vrs {
+        texts.push(i.model.get_string(r)?.as_ptr());
+    }
+    // SAFETY: `out` holds `n` elements when not null (the caller's contract).
+    let out = unsafe { slice_mut(out, n, "value") }?;
+    out.copy_from_slice(&texts);
+    Ok(fmi2OK)
+}
+
+/// fmi2SetString: writes each value; stops at the first rejected one.
+///
+/// # Safety
+/// `vr` and `values` must hold `n` elements when not null, each value null or a
+/// NUL-terminated string.
+pub unsafe fn set_strings<M: Slave>(
+    i: &mut Instance<M>,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    values: *const fmi2String,
+) -> CallResult {
+    // SAFETY: `vr` holds `n` elements when not null (the caller's contract).
+    let vrs = unsafe { slice(vr, n, "vr") }?;
+    if vrs.is_empty() {
+        return Ok(fmi2OK);
+    }
+    // SAFETY: `values` holds `n` elements when not null (the caller's contract).
+    let values = unsafe { slice(values, n, "value") }?;
+    let mut status = fmi2OK;
+    for (&r, &v) in vrs.iter().zip(values) {
+        // SAFETY: each value is null or a NUL-terminated string (FMI 2.0).
+        let text = unsafe { string_arg(v) }
+            .ok_or_else(|| Failure::error(format!("value for {r} is NULL or not UTF-8")))?;
+        status = worst(status, i.model.set_string(r, text)?);
+    }
+    Ok(status)
 }
 
 /// fmi2SetRealInputDerivatives.
 ///
 /// # Safety
 /// Arrays must hold `n` elements when not null.
-pub unsafe fn set_input_derivatives(
-    i: &mut Instance,
+pub unsafe fn set_input_derivatives<M: Slave>(
+    i: &mut Instance<M>,
     vr: *const fmi2ValueReference,
     n: usize,
     order: *const fmi2Integer,
@@ -204,37 +271,37 @@ pub unsafe fn set_input_derivatives(
         )
     };
     for k in 0..n {
-        i.set_input_derivative(vrs[k], orders[k], values[k])?;
+        i.model.set_input_derivative(vrs[k], orders[k], values[k])?;
     }
     Ok(fmi2OK)
 }
 
 /// fmi2DoStep.
-pub fn do_step(i: &mut Instance, current: f64, step: f64) -> CallResult {
-    i.do_step(current, step)
+pub fn do_step<M: Slave>(i: &mut Instance<M>, current: f64, step: f64) -> CallResult {
+    i.model.do_step(current, step)
 }
 
 /// fmi2GetFMUstate: allocates a new state or overwrites the one given.
 ///
 /// # Safety
 /// `state` must be a valid pointer to a state slot.
-pub unsafe fn get_state(i: &mut Instance, state: *mut fmi2FMUstate) -> CallResult {
+pub unsafe fn get_state<M: Slave>(i: &mut Instance<M>, state: *mut fmi2FMUstate) -> CallResult {
     // SAFETY: `state` is a valid slot pointer (the caller's contract).
     let slot = unsafe { out(state, "FMUstate pointer") }?;
-    let snapshot = i.snapshot();
+    let snapshot = i.model.snapshot();
     // SAFETY: the slot holds null or a state the master got from this FMU (FMI 2.0).
-    unsafe { store(slot, snapshot) }
+    unsafe { store::<M>(slot, snapshot) }
 }
 
 /// fmi2SetFMUstate.
 ///
 /// # Safety
 /// `state` must be null or a state from fmi2GetFMUstate.
-pub unsafe fn set_state(i: &mut Instance, state: fmi2FMUstate) -> CallResult {
+pub unsafe fn set_state<M: Slave>(i: &mut Instance<M>, state: fmi2FMUstate) -> CallResult {
     // SAFETY: `state` is null or a state from fmi2GetFMUstate (the caller's contract).
-    let b = unsafe { state_box(state) }
+    let b = unsafe { state_box::<M>(state) }
         .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
-    i.restore(&b.snapshot);
+    i.model.restore(&b.snapshot);
     Ok(fmi2OK)
 }
 
@@ -242,19 +309,19 @@ pub unsafe fn set_state(i: &mut Instance, state: fmi2FMUstate) -> CallResult {
 ///
 /// # Safety
 /// `state` must be a valid pointer to a state slot.
-pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
+pub unsafe fn free_state<M: Slave>(state: *mut fmi2FMUstate) -> CallResult {
     // SAFETY: `state` is a valid slot pointer (the caller's contract).
     let slot = unsafe { out(state, "FMUstate pointer") }?;
     if slot.is_null() {
         return Ok(fmi2OK);
     }
     // SAFETY: a non-null slot holds a state the master got from this FMU (FMI 2.0).
-    let b = unsafe { state_box(*slot) }
+    let b = unsafe { state_box::<M>(*slot) }
         .ok_or_else(|| Failure::error("FMUstate is not a state of this FMU"))?;
     b.magic = 0;
     // SAFETY: `b` came from `Box::into_raw` in `store` and is freed once: its magic is
     // cleared and the master's slot set to null.
-    drop(unsafe { Box::from_raw(b as *mut StateBox) });
+    drop(unsafe { Box::from_raw(b as *mut StateBox<M>) });
     *slot = std::ptr::null_mut();
     Ok(fmi2OK)
 }
@@ -263,13 +330,13 @@ pub unsafe fn free_state(state: *mut fmi2FMUstate) -> CallResult {
 ///
 /// # Safety
 /// `size` must be a valid pointer; `state` null or a state from this FMU.
-pub unsafe fn serialized_size(state: fmi2FMUstate, size: *mut usize) -> CallResult {
+pub unsafe fn serialized_size<M: Slave>(state: fmi2FMUstate, size: *mut usize) -> CallResult {
     // SAFETY: `state` is null or a state from this FMU (the caller's contract).
-    let b = unsafe { state_box(state) }
+    let b = unsafe { state_box::<M>(state) }
         .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
     // SAFETY: `size` is a valid pointer (the caller's contract).
     let size = unsafe { out(size, "size pointer") }?;
-    *size = serialize(&b.snapshot).len();
+    *size = M::serialize(&b.snapshot).len();
     Ok(fmi2OK)
 }
 
@@ -277,15 +344,15 @@ pub unsafe fn serialized_size(state: fmi2FMUstate, size: *mut usize) -> CallResu
 ///
 /// # Safety
 /// `bytes` must hold `size` bytes; `state` null or a state from this FMU.
-pub unsafe fn serialize_state(
+pub unsafe fn serialize_state<M: Slave>(
     state: fmi2FMUstate,
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> CallResult {
     // SAFETY: `state` is null or a state from this FMU (the caller's contract).
-    let b = unsafe { state_box(state) }
+    let b = unsafe { state_box::<M>(state) }
         .ok_or_else(|| Failure::error("FMUstate is NULL or not a state of this FMU"))?;
-    let data = serialize(&b.snapshot);
+    let data = M::serialize(&b.snapshot);
     if size < data.len() {
         return Err(Failure::error(format!(
             "buffer of {size} bytes is too small for the state ({} bytes, see fmi2SerializedFMUstateSize)",
@@ -310,7 +377,7 @@ pub unsafe fn serialize_state(
 ///
 /// # Safety
 /// `bytes` must hold `size` bytes; `state` must be a valid pointer to a state slot.
-pub unsafe fn deserialize_state(
+pub unsafe fn deserialize_state<M: Slave>(
     bytes: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
@@ -323,9 +390,9 @@ pub unsafe fn deserialize_state(
             slice_up_to(bytes as *const u8, size, MAX_STATE_BYTES, "serializedState")?,
         )
     };
-    let snapshot = deserialize(data).map_err(Failure::error)?;
+    let snapshot = M::deserialize(data).map_err(Failure::error)?;
     // SAFETY: the slot holds null or a state the master got from this FMU (FMI 2.0).
-    unsafe { store(slot, snapshot) }
+    unsafe { store::<M>(slot, snapshot) }
 }
 
 /// Puts a snapshot into the master's slot: a new state if the slot is null, else the state it
@@ -333,13 +400,13 @@ pub unsafe fn deserialize_state(
 ///
 /// # Safety
 /// `*slot` must be null or a pointer the master got from this FMU.
-unsafe fn store(slot: &mut fmi2FMUstate, snapshot: Snapshot) -> CallResult {
+unsafe fn store<M: Slave>(slot: &mut fmi2FMUstate, snapshot: M::Snapshot) -> CallResult {
     // SAFETY: `*slot` is null or a pointer the master got from this FMU (the caller's
     // contract).
-    match unsafe { state_box(*slot) } {
+    match unsafe { state_box::<M>(*slot) } {
         Some(existing) => existing.snapshot = snapshot,
         None if slot.is_null() => {
-            *slot = Box::into_raw(Box::new(StateBox {
+            *slot = Box::into_raw(Box::new(StateBox::<M> {
                 magic: STATE_MAGIC,
                 snapshot,
             })) as fmi2FMUstate
@@ -352,11 +419,11 @@ unsafe fn store(slot: &mut fmi2FMUstate, snapshot: Snapshot) -> CallResult {
 /// Largest serialized state accepted (a default state is a few tens of kB).
 const MAX_STATE_BYTES: usize = 1 << 28;
 
-unsafe fn state_box<'a>(state: fmi2FMUstate) -> Option<&'a mut StateBox> {
-    if state.is_null() || !(state as usize).is_multiple_of(std::mem::align_of::<StateBox>()) {
+unsafe fn state_box<'a, M: Slave>(state: fmi2FMUstate) -> Option<&'a mut StateBox<M>> {
+    if state.is_null() || !(state as usize).is_multiple_of(std::mem::align_of::<StateBox<M>>()) {
         return None;
     }
-    let b = state as *mut StateBox;
+    let b = state as *mut StateBox<M>;
     // SAFETY: non-null and aligned; by the caller's contract the memory held a StateBox, whose
     // first field is the magic word: only that word is read before the memory is trusted.
     unsafe { (std::ptr::addr_of!((*b).magic).read() == STATE_MAGIC).then(|| &mut *b) }
@@ -391,14 +458,14 @@ pub unsafe fn status<T>(value: *mut T, answer: Option<T>, kind: fmi2StatusKind) 
 ///
 /// # Safety
 /// `c` must be null or an instance pointer.
-pub unsafe fn free_instance(c: fmi2Component) {
+pub unsafe fn free_instance<M: Slave>(c: fmi2Component) {
     // SAFETY: `c` is null or an instance pointer (the caller's contract).
-    if let Some(i) = unsafe { super::guard::instance(c) } {
+    if let Some(i) = unsafe { super::guard::instance::<M>(c) } {
         i.logger.log(fmi2OK, "fmi2FreeInstance: instance freed");
         i.magic = 0;
         // SAFETY: `i` came from `Box::into_raw` in `instantiate` and is freed once: its magic
         // is cleared first, so a second fmi2FreeInstance finds no instance.
-        drop(unsafe { Box::from_raw(i as *mut Instance) });
+        drop(unsafe { Box::from_raw(i as *mut Instance<M>) });
     }
 }
 

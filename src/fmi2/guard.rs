@@ -5,7 +5,7 @@ use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::ffi::{fmi2Component, fmi2Error, fmi2OK, fmi2Status};
-use super::instance::{CallResult, Failure, Instance, INSTANCE_MAGIC};
+use super::slave::{CallResult, Failure, Instance, Slave, INSTANCE_MAGIC};
 use super::state_machine::{allowed, Call};
 
 /// The live instance behind a component pointer, if it looks like one of ours.
@@ -13,13 +13,13 @@ use super::state_machine::{allowed, Call};
 /// # Safety
 /// `c` must be null or a pointer returned by fmi2Instantiate and not yet freed; a foreign or
 /// freed pointer is refused only when its memory still reads as such (best effort).
-pub unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Instance>()) {
+pub unsafe fn instance<'a, M: Slave>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Instance<M>>()) {
         return None;
     }
     // Read only the leading magic word before trusting the memory as an Instance: a reference
     // to foreign bytes would already be undefined behaviour.
-    let p = c as *mut Instance;
+    let p = c as *mut Instance<M>;
     // SAFETY: `c` is non-null, aligned and (by the caller's contract) points to memory that
     // held an Instance, whose first field is the magic word; only that word is read, and the
     // memory is trusted as an Instance only when it carries the magic.
@@ -30,14 +30,14 @@ pub unsafe fn instance<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
 ///
 /// # Safety
 /// As for [`instance`].
-pub unsafe fn with_instance(
+pub unsafe fn with_instance<M: Slave, F: FnOnce(&mut Instance<M>) -> CallResult>(
     c: fmi2Component,
     call: Call,
     function: &str,
-    body: impl FnOnce(&mut Instance) -> CallResult,
+    body: F,
 ) -> fmi2Status {
     // SAFETY: the caller's contract is that of `instance`.
-    let Some(inst) = (unsafe { instance(c) }) else {
+    let Some(inst) = (unsafe { instance::<M>(c) }) else {
         // Without an instance there is no logger to tell.
         return fmi2Error;
     };

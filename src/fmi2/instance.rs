@@ -1,40 +1,14 @@
-//! One FMU instance: the FMI-side bookkeeping around a [`Simulator`].
+//! The scooter as a [`Slave`]: the FMI-side bookkeeping around a [`Simulator`].
 
-use super::ffi::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status};
-use super::logging::Logger;
+use std::path::Path;
+
+use super::ffi::fmi2OK;
+use super::slave::{unknown, Slave};
+pub use super::slave::{CallResult, Failure};
 use super::state_machine::State;
 use super::variables::{default_inputs, find, Access, Kind, Value, ROAD_HEIGHT_VR};
 use crate::model::outputs::Part;
 use crate::model::{Inputs, Outputs, Params, Simulator};
-
-/// A refused or failed call: the status to return and why.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Failure {
-    /// fmi2Discard or fmi2Error.
-    pub status: fmi2Status,
-    /// What went wrong, for the master's log.
-    pub message: String,
-}
-
-impl Failure {
-    /// A call that had no effect because something about it was wrong.
-    pub fn error(message: impl Into<String>) -> Self {
-        Failure {
-            status: fmi2Error,
-            message: message.into(),
-        }
-    }
-    /// A value that was rejected; the instance keeps its last good state.
-    pub fn discard(message: impl Into<String>) -> Self {
-        Failure {
-            status: fmi2Discard,
-            message: message.into(),
-        }
-    }
-}
-
-/// Result of an API call body.
-pub type CallResult = Result<fmi2Status, Failure>;
 
 /// Everything an instance is, apart from its logger: what fmi2GetFMUstate saves.
 #[derive(Clone, Debug)]
@@ -53,18 +27,12 @@ pub struct Snapshot {
     pub sim: Option<Simulator>,
 }
 
-/// Marks live instances so that a stale or foreign pointer is refused where it can be noticed.
-pub const INSTANCE_MAGIC: u64 = 0x65_73_63_6f_6f_74_65_72; // "escooter"
+/// A scooter instance as the master holds it.
+pub type Instance = super::slave::Instance<Scooter>;
 
-/// An FMU instance; `magic` leads so that checking a foreign pointer reads no more than its
-/// first word.
+/// The scooter model behind the FMI calls.
 #[derive(Debug)]
-#[repr(C)]
-pub struct Instance {
-    /// [`INSTANCE_MAGIC`] while alive.
-    pub magic: u64,
-    /// The master's logger.
-    pub logger: Logger,
+pub struct Scooter {
     /// All simulation data.
     pub data: Snapshot,
     /// Outputs at the current time, each [`Part`] valid where `fresh` says so.
@@ -113,23 +81,7 @@ const TIME_TOLERANCE: f64 = 1e-9;
 /// snapping communication points to the grid needs, and a huge step would never end.
 pub const MAX_GRID_STEPS: f64 = 4_294_967_296.0; // 2^32, about 50 days at solver.step = 1 ms
 
-impl Instance {
-    /// A new instance in the Instantiated state.
-    pub fn new(logger: Logger) -> Self {
-        Instance {
-            magic: INSTANCE_MAGIC,
-            logger,
-            data: Snapshot::fresh(),
-            outputs: Outputs::default(),
-            fresh: Fresh::NONE,
-        }
-    }
-
-    /// Current state.
-    pub fn state(&self) -> State {
-        self.data.state
-    }
-
+impl Scooter {
     /// fmi2SetupExperiment.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
         if !start.is_finite() {
@@ -145,38 +97,6 @@ impl Instance {
         self.data.start_time = start;
         self.data.stop_time = stop;
         Ok(fmi2OK)
-    }
-
-    /// fmi2EnterInitializationMode.
-    pub fn enter_initialization(&mut self) -> CallResult {
-        self.data.state = State::InitializationMode;
-        Ok(fmi2OK)
-    }
-
-    /// fmi2ExitInitializationMode: builds the ride (checks every parameter together).
-    pub fn exit_initialization(&mut self) -> CallResult {
-        self.simulator()?;
-        self.data.state = State::StepComplete;
-        Ok(fmi2OK)
-    }
-
-    /// fmi2Terminate.
-    pub fn terminate(&mut self) -> CallResult {
-        self.data.state = State::Terminated;
-        Ok(fmi2OK)
-    }
-
-    /// fmi2Reset: as if just instantiated (the logger and its switches are kept).
-    pub fn reset(&mut self) -> CallResult {
-        self.data = Snapshot::fresh();
-        self.fresh = Fresh::NONE;
-        Ok(fmi2OK)
-    }
-
-    /// Marks the instance unusable after an internal fault.
-    pub fn poison(&mut self) {
-        self.data.state = State::Error;
-        self.fresh = Fresh::NONE;
     }
 
     /// The ride, built from the current parameters and inputs if needed.
@@ -335,27 +255,88 @@ impl Instance {
         self.fresh = Fresh::NONE;
         Ok(fmi2OK)
     }
+}
 
-    /// Time of the last completed step.
-    pub fn time(&self) -> f64 {
+impl Slave for Scooter {
+    type Snapshot = Snapshot;
+    const MODEL_IDENTIFIER: &'static str = super::model_description::MODEL_IDENTIFIER;
+
+    fn guid() -> &'static str {
+        super::model_description::guid()
+    }
+
+    fn new(_resources: Option<&Path>) -> Self {
+        Scooter {
+            data: Snapshot::fresh(),
+            outputs: Outputs::default(),
+            fresh: Fresh::NONE,
+        }
+    }
+
+    fn state(&self) -> State {
+        self.data.state
+    }
+
+    fn set_state(&mut self, state: State) {
+        self.data.state = state;
+    }
+
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
+        Scooter::setup_experiment(self, start, stop)
+    }
+
+    /// Builds the ride (checks every parameter together).
+    fn exit_initialization(&mut self) -> CallResult {
+        self.simulator()?;
+        Ok(fmi2OK)
+    }
+
+    fn reset(&mut self) {
+        self.data = Snapshot::fresh();
+        self.fresh = Fresh::NONE;
+    }
+
+    fn poison(&mut self) {
+        self.fresh = Fresh::NONE;
+    }
+
+    fn get(&mut self, kind: Kind, vr: u32) -> Result<Value, Failure> {
+        Scooter::get(self, kind, vr)
+    }
+
+    fn set(&mut self, kind: Kind, vr: u32, value: Value) -> CallResult {
+        Scooter::set(self, kind, vr, value)
+    }
+
+    fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> CallResult {
+        Scooter::set_input_derivative(self, vr, order, value)
+    }
+
+    fn do_step(&mut self, current: f64, step: f64) -> CallResult {
+        Scooter::do_step(self, current, step)
+    }
+
+    fn time(&self) -> f64 {
         self.data
             .sim
             .as_ref()
             .map_or(self.data.start_time, |s| s.time())
     }
 
-    /// fmi2GetFMUstate.
-    pub fn snapshot(&self) -> Snapshot {
+    fn snapshot(&self) -> Snapshot {
         self.data.clone()
     }
 
-    /// fmi2SetFMUstate.
-    pub fn restore(&mut self, s: &Snapshot) {
+    fn restore(&mut self, s: &Snapshot) {
         self.data = s.clone();
         self.fresh = Fresh::NONE;
     }
-}
 
-fn unknown(kind: Kind, vr: u32) -> Failure {
-    Failure::error(format!("no {kind:?} variable has value reference {vr}"))
+    fn serialize(s: &Snapshot) -> Vec<u8> {
+        super::serialize::serialize(s)
+    }
+
+    fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
+        super::serialize::deserialize(bytes)
+    }
 }

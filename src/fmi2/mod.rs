@@ -1,5 +1,8 @@
-//! FMI 2.0 Co-Simulation plumbing: the C ABI, one guard, the state machine, the variable table
-//! and the modelDescription generator. Knows nothing of the physics beyond the variable table.
+//! FMI 2.0 Co-Simulation plumbing, generic over a model ([`slave::Slave`]): the C ABI emitted
+//! per shared library by [`export_fmi2!`](crate::export_fmi2), one guard, the state machine,
+//! the logger and the modelDescription generator. The scooter's variable table and its
+//! adapter (`variables`, `instance`, `serialize`, `model_description`, `documentation`) are
+//! the one model compiled into this crate's own library.
 
 // Names follow the C standard (fmi2OK, fmi2Error, ...).
 #![allow(non_upper_case_globals)]
@@ -8,12 +11,16 @@
 
 pub mod abi;
 pub mod calls;
+pub mod description;
 pub mod documentation;
 pub mod ffi;
+pub mod framing;
 pub mod guard;
 pub mod instance;
 pub mod logging;
 pub mod model_description;
 pub mod serialize;
+pub mod slave;
 pub mod state_machine;
+pub mod value;
 pub mod variables;

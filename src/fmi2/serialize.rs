@@ -4,8 +4,7 @@
 //! Parameters are stored by value reference through the variable table, so a state names what
 //! it holds; matrices and the road table are rebuilt from the parameters on load.
 
-use sha2::{Digest, Sha256};
-
+use super::framing::{frame, unframe};
 use super::instance::Snapshot;
 use super::state_machine::State;
 use super::variables::{find, Access, Kind, Value, VARIABLES};
@@ -17,8 +16,6 @@ const MAGIC: &[u8; 8] = b"ESCOOTER";
 /// Format version; states of other versions are refused. 3: weighting filter states in
 /// parallel (block-diagonal) form.
 pub const VERSION: u32 = 3;
-const HEADER: usize = 8 + 4 + 8;
-const CHECKSUM: usize = 8;
 
 const STATES: [State; 6] = [
     State::Instantiated,
@@ -28,11 +25,6 @@ const STATES: [State; 6] = [
     State::Terminated,
     State::Error,
 ];
-
-fn checksum(bytes: &[u8]) -> [u8; CHECKSUM] {
-    let d = Sha256::digest(bytes);
-    d[..CHECKSUM].try_into().expect("8 bytes")
-}
 
 /// The bytes of a snapshot.
 pub fn serialize(s: &Snapshot) -> Vec<u8> {
@@ -74,40 +66,12 @@ pub fn serialize(s: &Snapshot) -> Vec<u8> {
     if let Some(sim) = &s.sim {
         sim.save(&mut e);
     }
-    let mut out = Vec::with_capacity(HEADER + e.bytes.len() + CHECKSUM);
-    out.extend_from_slice(MAGIC);
-    out.extend_from_slice(&VERSION.to_le_bytes());
-    out.extend_from_slice(&(e.bytes.len() as u64).to_le_bytes());
-    out.extend_from_slice(&e.bytes);
-    let sum = checksum(&out);
-    out.extend_from_slice(&sum);
-    out
+    frame(MAGIC, VERSION, &e.bytes)
 }
 
 /// A snapshot from bytes, refusing anything corrupt, truncated or from another version.
 pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
-    if bytes.len() < HEADER + CHECKSUM || &bytes[..8] != MAGIC {
-        return Err("not a serialized state of this FMU (bad header)".into());
-    }
-    let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
-    if version != VERSION {
-        return Err(format!(
-            "serialized state has format version {version}; this FMU reads version {VERSION}"
-        ));
-    }
-    let len = u64::from_le_bytes(bytes[12..20].try_into().expect("8 bytes"));
-    if len != (bytes.len() - HEADER - CHECKSUM) as u64 {
-        return Err(format!(
-            "serialized state is {} bytes but its header announces {}",
-            bytes.len(),
-            len as u128 + (HEADER + CHECKSUM) as u128
-        ));
-    }
-    let (body, sum) = bytes.split_at(bytes.len() - CHECKSUM);
-    if checksum(body) != sum {
-        return Err("serialized state is corrupt (checksum mismatch)".into());
-    }
-    let mut d = Decoder::new(&body[HEADER..]);
+    let mut d = Decoder::new(unframe(MAGIC, VERSION, bytes)?);
     let state = *STATES
         .get(d.u8()? as usize)
         .ok_or("serialized state has an unknown state code")?;

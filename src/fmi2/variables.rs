@@ -7,27 +7,7 @@ use crate::model::outputs::Part;
 use crate::model::road::AmplitudeConvention;
 use crate::model::{Inputs, Outputs, Params};
 
-/// A typed variable value.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Value {
-    /// fmi2Real.
-    Real(f64),
-    /// fmi2Integer.
-    Integer(i32),
-    /// fmi2Boolean.
-    Boolean(bool),
-}
-
-/// FMI base type of a variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    /// Real.
-    Real,
-    /// Integer.
-    Integer,
-    /// Boolean.
-    Boolean,
-}
+pub use super::value::{Kind, Value};
 
 /// How a variable is read or written, which fixes its causality.
 #[derive(Clone, Copy)]
@@ -406,13 +386,7 @@ const fn index_by_vr() -> [u16; VR_LIMIT] {
     index
 }
 
-/// A unit of the table: name, SI exponents (kg, m, s, rad) where they are integers, display
-/// units (name, factor).
-pub type Unit = (
-    &'static str,
-    Option<[i32; 4]>,
-    &'static [(&'static str, f64)],
-);
+pub use super::description::Unit;
 
 /// Units used by the table.
 pub static UNITS: &[Unit] = &[

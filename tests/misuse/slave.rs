@@ -7,6 +7,7 @@ use crate::common::{callbacks, vr, Log};
 use escooter::fmi2::abi::*;
 use escooter::fmi2::ffi::*;
 use escooter::fmi2::guard;
+use escooter::fmi2::instance::Scooter;
 use escooter::fmi2::model_description::guid;
 use escooter::fmi2::state_machine::State;
 
@@ -66,7 +67,7 @@ impl Slave {
         }
         match state {
             State::Terminated => ok(unsafe { fmi2Terminate(s.c) }, "terminate"),
-            State::StepFailed => s.instance().data.state = State::StepFailed,
+            State::StepFailed => s.instance().model.data.state = State::StepFailed,
             // Exactly what the guard does after catching a panic.
             State::Error => s.instance().poison(),
             _ => {}
@@ -76,11 +77,11 @@ impl Slave {
     }
 
     fn instance(&mut self) -> &mut escooter::fmi2::instance::Instance {
-        unsafe { guard::instance(self.c) }.expect("a live instance")
+        unsafe { guard::instance::<Scooter>(self.c) }.expect("a live instance")
     }
 
     pub fn state(&self) -> State {
-        unsafe { guard::instance(self.c) }
+        unsafe { guard::instance::<Scooter>(self.c) }
             .expect("a live instance")
             .state()
     }

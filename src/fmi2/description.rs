@@ -1,0 +1,283 @@
+//! modelDescription.xml of any model, rendered from its variable table, and the GUID derived
+//! from it. Each model lists its variables as [`ScalarVariable`]s; nothing here knows a model.
+
+use std::io::Cursor;
+
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+use sha2::{Digest, Sha256};
+
+use super::logging::Category;
+use super::value::{Kind, Value};
+
+/// A unit: name, SI exponents (kg, m, s, rad) where they are integers, display units (name,
+/// factor).
+pub type Unit = (
+    &'static str,
+    Option<[i32; 4]>,
+    &'static [(&'static str, f64)],
+);
+
+/// A start value as written in the XML.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Start {
+    /// Real, Integer or Boolean.
+    Value(Value),
+    /// String.
+    Text(String),
+}
+
+/// One ModelVariables entry.
+#[derive(Clone, Debug)]
+pub struct ScalarVariable {
+    /// Structured name.
+    pub name: &'static str,
+    /// Value reference.
+    pub vr: u32,
+    /// Base type.
+    pub kind: Kind,
+    /// causality attribute.
+    pub causality: &'static str,
+    /// variability attribute.
+    pub variability: &'static str,
+    /// initial attribute, where the standard allows one.
+    pub initial: Option<&'static str>,
+    /// Unit, if any.
+    pub unit: Option<&'static str>,
+    /// Display unit, if any.
+    pub display_unit: Option<&'static str>,
+    /// Lower bound, if any.
+    pub min: Option<f64>,
+    /// Upper bound, if any.
+    pub max: Option<f64>,
+    /// Start value, if any.
+    pub start: Option<Start>,
+    /// One-line description.
+    pub description: &'static str,
+    /// Value references of the inputs an output depends on directly (outputs only).
+    pub dependencies: Vec<u32>,
+}
+
+/// What a model says about itself besides its variables.
+#[derive(Clone, Debug)]
+pub struct ModelInfo {
+    /// modelName.
+    pub model_name: &'static str,
+    /// modelIdentifier (name of the shared library).
+    pub model_identifier: &'static str,
+    /// description attribute.
+    pub description: &'static str,
+    /// canInterpolateInputs.
+    pub can_interpolate_inputs: bool,
+    /// DefaultExperiment start, stop and step size, as written.
+    pub default_experiment: [&'static str; 3],
+}
+
+fn format_real(x: f64) -> String {
+    // Shortest representation that reads back to the same f64.
+    format!("{x:?}")
+}
+
+fn element<'a>(name: &'a str, attrs: &[(&str, String)]) -> BytesStart<'a> {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, v.as_str()));
+    }
+    e
+}
+
+/// The XML with a given GUID.
+pub fn render(info: &ModelInfo, units: &[Unit], vars: &[ScalarVariable], guid: &str) -> String {
+    let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
+    let mut write = |ev: Event| w.write_event(ev).expect("writing to memory cannot fail");
+    write(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
+    let root = element(
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", "2.0".into()),
+            ("modelName", info.model_name.into()),
+            ("guid", guid.into()),
+            ("description", info.description.into()),
+            ("version", env!("CARGO_PKG_VERSION").into()),
+            (
+                "generationTool",
+                concat!("escooter-fmu ", env!("CARGO_PKG_VERSION")).into(),
+            ),
+            ("variableNamingConvention", "structured".into()),
+            ("numberOfEventIndicators", "0".into()),
+        ],
+    );
+    write(Event::Start(root));
+    write(Event::Empty(element(
+        "CoSimulation",
+        &[
+            ("modelIdentifier", info.model_identifier.into()),
+            ("needsExecutionTool", "false".into()),
+            ("canHandleVariableCommunicationStepSize", "true".into()),
+            (
+                "canInterpolateInputs",
+                info.can_interpolate_inputs.to_string(),
+            ),
+            ("maxOutputDerivativeOrder", "0".into()),
+            ("canRunAsynchronuously", "false".into()),
+            ("canBeInstantiatedOnlyOncePerProcess", "false".into()),
+            ("canNotUseMemoryManagementFunctions", "true".into()),
+            ("canGetAndSetFMUstate", "true".into()),
+            ("canSerializeFMUstate", "true".into()),
+            ("providesDirectionalDerivative", "false".into()),
+        ],
+    )));
+    write(Event::Start(BytesStart::new("UnitDefinitions")));
+    for (name, exponents, displays) in units {
+        let unit = element("Unit", &[("name", name.to_string())]);
+        write(Event::Start(unit));
+        if let Some([kg, m, s, rad]) = exponents {
+            let mut attrs = Vec::new();
+            for (k, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
+                if *e != 0 {
+                    attrs.push((k, e.to_string()));
+                }
+            }
+            write(Event::Empty(element("BaseUnit", &attrs)));
+        }
+        for (d, factor) in *displays {
+            write(Event::Empty(element(
+                "DisplayUnit",
+                &[("name", d.to_string()), ("factor", format_real(*factor))],
+            )));
+        }
+        write(Event::End(BytesEnd::new("Unit")));
+    }
+    write(Event::End(BytesEnd::new("UnitDefinitions")));
+    write(Event::Start(BytesStart::new("LogCategories")));
+    for category in Category::ALL {
+        write(Event::Empty(element(
+            "Category",
+            &[
+                ("name", category.name().to_string()),
+                ("description", category.description().to_string()),
+            ],
+        )));
+    }
+    write(Event::End(BytesEnd::new("LogCategories")));
+    let [start, stop, step] = info.default_experiment;
+    write(Event::Empty(element(
+        "DefaultExperiment",
+        &[
+            ("startTime", start.into()),
+            ("stopTime", stop.into()),
+            ("stepSize", step.into()),
+        ],
+    )));
+    write(Event::Start(BytesStart::new("ModelVariables")));
+    for v in vars {
+        let mut attrs = vec![
+            ("name", v.name.to_string()),
+            ("valueReference", v.vr.to_string()),
+            ("description", v.description.to_string()),
+            ("causality", v.causality.to_string()),
+            ("variability", v.variability.to_string()),
+        ];
+        if let Some(initial) = v.initial {
+            attrs.push(("initial", initial.to_string()));
+        }
+        write(Event::Start(element("ScalarVariable", &attrs)));
+        let mut typed = Vec::new();
+        if let Some(u) = v.unit {
+            typed.push(("unit", u.to_string()));
+        }
+        if let Some(d) = v.display_unit {
+            typed.push(("displayUnit", d.to_string()));
+        }
+        if let Some(lo) = v.min {
+            typed.push(("min", range_bound(v.kind, lo)));
+        }
+        if let Some(hi) = v.max {
+            typed.push(("max", range_bound(v.kind, hi)));
+        }
+        if let Some(start) = &v.start {
+            typed.push((
+                "start",
+                match start {
+                    Start::Value(Value::Real(x)) => format_real(*x),
+                    Start::Value(Value::Integer(i)) => i.to_string(),
+                    Start::Value(Value::Boolean(b)) => b.to_string(),
+                    Start::Text(s) => s.clone(),
+                },
+            ));
+        }
+        write(Event::Empty(element(v.kind.tag(), &typed)));
+        write(Event::End(BytesEnd::new("ScalarVariable")));
+    }
+    write(Event::End(BytesEnd::new("ModelVariables")));
+    write(Event::Start(BytesStart::new("ModelStructure")));
+    let index_of = |pred: fn(&ScalarVariable) -> bool| -> Vec<usize> {
+        vars.iter()
+            .enumerate()
+            .filter(|(_, v)| pred(v))
+            .map(|(i, _)| i + 1)
+            .collect()
+    };
+    let outputs = index_of(|v| v.causality == "output");
+    write(Event::Start(BytesStart::new("Outputs")));
+    for i in &outputs {
+        let deps: Vec<String> = vars[i - 1]
+            .dependencies
+            .iter()
+            .map(|&vr| position_of(vars, vr).to_string())
+            .collect();
+        write(Event::Empty(element(
+            "Unknown",
+            &[("index", i.to_string()), ("dependencies", deps.join(" "))],
+        )));
+    }
+    write(Event::End(BytesEnd::new("Outputs")));
+    // Outputs and calculated parameters are initial unknowns; no `dependencies` attribute means
+    // "depends on all knowns", which is always true.
+    let initial = index_of(|v| matches!(v.causality, "output" | "calculatedParameter"));
+    write(Event::Start(BytesStart::new("InitialUnknowns")));
+    for i in &initial {
+        write(Event::Empty(element(
+            "Unknown",
+            &[("index", i.to_string())],
+        )));
+    }
+    write(Event::End(BytesEnd::new("InitialUnknowns")));
+    write(Event::End(BytesEnd::new("ModelStructure")));
+    write(Event::End(BytesEnd::new("fmiModelDescription")));
+    let mut xml = String::from_utf8(w.into_inner().into_inner()).expect("XML is UTF-8");
+    xml.push('\n');
+    xml
+}
+
+/// 1-based index in ModelVariables of the Real input with value reference `vr`.
+fn position_of(vars: &[ScalarVariable], vr: u32) -> usize {
+    1 + vars
+        .iter()
+        .position(|w| w.vr == vr && w.kind == Kind::Real && w.causality == "input")
+        .expect("direct dependencies are Real inputs of the table")
+}
+
+fn range_bound(kind: Kind, x: f64) -> String {
+    match kind {
+        // A bound at zero is written as the integer 0 for every type.
+        _ if x == 0.0 => "0".into(),
+        Kind::Integer => (x as i64).to_string(),
+        _ => format_real(x),
+    }
+}
+
+/// GUID derived from the interface: a hash of the description rendered without a GUID, so it
+/// is stable from build to build and changes with any change of the interface.
+pub fn guid(info: &ModelInfo, units: &[Unit], vars: &[ScalarVariable]) -> String {
+    let digest = Sha256::digest(render(info, units, vars, "").as_bytes());
+    let h: String = digest.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &h[0..8],
+        &h[8..12],
+        &h[12..16],
+        &h[16..20],
+        &h[20..32]
+    )
+}
