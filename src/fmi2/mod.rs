@@ -11,6 +11,8 @@
 
 pub mod abi;
 pub mod calls;
+pub mod clock;
+pub mod csv_table;
 pub mod description;
 pub mod documentation;
 pub mod ffi;
@@ -22,5 +24,6 @@ pub mod model_description;
 pub mod serialize;
 pub mod slave;
 pub mod state_machine;
+pub mod table;
 pub mod value;
 pub mod variables;

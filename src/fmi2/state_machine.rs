@@ -19,6 +19,38 @@ pub enum State {
     Error = 1 << 5,
 }
 
+impl Default for State {
+    /// A new instance is Instantiated.
+    fn default() -> Self {
+        State::Instantiated
+    }
+}
+
+impl State {
+    /// Every state, in the order of their codes in serialized FMU states.
+    pub const ALL: [State; 6] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ];
+
+    /// The state's code in serialized FMU states.
+    pub fn code(self) -> u8 {
+        State::ALL
+            .iter()
+            .position(|s| *s == self)
+            .expect("every state is listed") as u8
+    }
+
+    /// The state of a code, if it is one.
+    pub fn from_code(code: u8) -> Option<State> {
+        State::ALL.get(code as usize).copied()
+    }
+}
+
 /// The API functions that take an instance.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[allow(missing_docs)]
