@@ -14,8 +14,14 @@
 //! - [`kernel`]: the hot loop over plain fixed-size arrays (a block lower triangular step on a
 //!   padded state, linear outputs of it) in a portable and an AVX2 build with identical bits.
 //!   It knows nothing of the model.
+//!
+//! [`fmi2`] is generic over a model ([`fmi2::slave::Slave`]): the scooter is the model of this
+//! crate's own library (feature `scooter-abi`, on by default), and the unit FMUs of the
+//! workspace (`units/drive_cycle`, `units/road_profile`) export theirs through the same
+//! plumbing with [`export_fmi2!`]. [`packaging`] writes any of their archives.
 #![warn(missing_docs)]
 
 pub mod fmi2;
 pub mod kernel;
 pub mod model;
+pub mod packaging;
