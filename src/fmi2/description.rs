@@ -8,7 +8,7 @@ use quick_xml::Writer;
 use sha2::{Digest, Sha256};
 
 use super::logging::Category;
-use super::value::{Kind, Value};
+use super::value::{Kind, Type, Value};
 
 /// A unit: name, SI exponents (kg, m, s, rad) where they are integers, display units (name,
 /// factor).
@@ -35,7 +35,7 @@ pub struct ScalarVariable {
     /// Value reference.
     pub vr: u32,
     /// Base type.
-    pub kind: Kind,
+    pub kind: Type,
     /// causality attribute.
     pub causality: &'static str,
     /// variability attribute.
@@ -254,15 +254,15 @@ pub fn render(info: &ModelInfo, units: &[Unit], vars: &[ScalarVariable], guid: &
 fn position_of(vars: &[ScalarVariable], vr: u32) -> usize {
     1 + vars
         .iter()
-        .position(|w| w.vr == vr && w.kind == Kind::Real && w.causality == "input")
+        .position(|w| w.vr == vr && w.kind == Type::Scalar(Kind::Real) && w.causality == "input")
         .expect("direct dependencies are Real inputs of the table")
 }
 
-fn range_bound(kind: Kind, x: f64) -> String {
+fn range_bound(kind: Type, x: f64) -> String {
     match kind {
         // A bound at zero is written as the integer 0 for every type.
         _ if x == 0.0 => "0".into(),
-        Kind::Integer => (x as i64).to_string(),
+        Type::Scalar(Kind::Integer) => (x as i64).to_string(),
         _ => format_real(x),
     }
 }

@@ -24,7 +24,7 @@ fn scalar(v: &Variable) -> ScalarVariable {
     ScalarVariable {
         name: v.name,
         vr: v.vr,
-        kind: v.kind,
+        kind: v.kind.into(),
         causality: v.causality(),
         variability: v.variability(),
         initial: v.initial(),

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use super::ffi::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status};
 use super::logging::Logger;
 use super::state_machine::State;
-use super::value::{Kind, Value};
+use super::value::{Kind, Type, Value};
 
 /// A refused or failed call: the status to return and why.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,8 +39,12 @@ impl Failure {
 pub type CallResult = Result<fmi2Status, Failure>;
 
 /// The failure for a value reference the model does not have.
-pub fn unknown(kind: Kind, vr: u32) -> Failure {
-    Failure::error(format!("no {kind:?} variable has value reference {vr}"))
+pub fn unknown(kind: impl Into<Type>, vr: u32) -> Failure {
+    let name = match kind.into() {
+        Type::Scalar(k) => format!("{k:?}"),
+        Type::String => "String".into(),
+    };
+    Failure::error(format!("no {name} variable has value reference {vr}"))
 }
 
 /// A model behind the generic FMI 2.0 Co-Simulation plumbing. The plumbing checks pointers,
@@ -78,11 +82,11 @@ pub trait Slave: Sized + 'static {
     fn set(&mut self, kind: Kind, vr: u32, value: Value) -> CallResult;
     /// Reads one String variable; the text lives until the next call on the instance.
     fn get_string(&mut self, vr: u32) -> Result<&CStr, Failure> {
-        Err(unknown(Kind::String, vr))
+        Err(unknown(Type::String, vr))
     }
     /// Writes one String variable.
     fn set_string(&mut self, vr: u32, _value: &str) -> CallResult {
-        Err(unknown(Kind::String, vr))
+        Err(unknown(Type::String, vr))
     }
     /// fmi2SetRealInputDerivatives for one input.
     fn set_input_derivative(&mut self, vr: u32, _order: i32, _value: f64) -> CallResult {

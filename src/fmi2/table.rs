@@ -5,7 +5,7 @@
 use super::description::{ScalarVariable, Start};
 use super::slave::{unknown, Failure};
 use super::state_machine::State;
-use super::value::{Kind, Value};
+use super::value::{Kind, Type, Value};
 
 /// How a variable is read or written, which fixes its causality.
 pub enum Role<D: 'static> {
@@ -46,7 +46,7 @@ pub struct Row<D: 'static> {
     /// Value reference.
     pub vr: u32,
     /// Base type.
-    pub kind: Kind,
+    pub kind: Type,
     /// Access.
     pub role: Role<D>,
     /// Unit, if any.
@@ -81,8 +81,8 @@ impl<D> Row<D> {
             Value::Integer(i) => i as f64,
             Value::Boolean(_) => return Ok(()),
         };
-        let below = self.min.is_some_and(|lo| !(x >= lo));
-        let above = self.max.is_some_and(|hi| !(x <= hi));
+        let below = self.min.is_some_and(|lo| x < lo);
+        let above = self.max.is_some_and(|hi| x > hi);
         if x.is_nan() || below || above {
             return Err(format!(
                 "{} = {x} rejected: must be in [{}, {}]",
@@ -116,7 +116,7 @@ impl<D> Row<D> {
                 vec![],
             ),
             Role::Output { dependencies, .. } => (
-                if self.kind == Kind::Real {
+                if self.kind == Type::Scalar(Kind::Real) {
                     "continuous"
                 } else {
                     "discrete"
@@ -145,7 +145,12 @@ impl<D> Row<D> {
 }
 
 /// The row of a value reference and base type.
-pub fn find<D>(rows: &'static [Row<D>], kind: Kind, vr: u32) -> Result<&'static Row<D>, Failure> {
+pub fn find<D>(
+    rows: &'static [Row<D>],
+    kind: impl Into<Type>,
+    vr: u32,
+) -> Result<&'static Row<D>, Failure> {
+    let kind = kind.into();
     rows.iter()
         .find(|r| r.vr == vr && r.kind == kind)
         .ok_or_else(|| unknown(kind, vr))
@@ -163,9 +168,9 @@ pub fn get<D>(rows: &'static [Row<D>], d: &D, kind: Kind, vr: u32) -> Result<Val
 
 /// Reads a String variable.
 pub fn get_text<'a, D>(rows: &'static [Row<D>], d: &'a D, vr: u32) -> Result<&'a str, Failure> {
-    match find(rows, Kind::String, vr)?.role {
+    match find(rows, Type::String, vr)?.role {
         Role::Text { get, .. } => Ok(get(d)),
-        _ => Err(unknown(Kind::String, vr)),
+        _ => Err(unknown(Type::String, vr)),
     }
 }
 
@@ -219,11 +224,11 @@ pub fn set_text<D>(
     vr: u32,
     text: &str,
 ) -> Result<&'static Row<D>, Failure> {
-    let row = find(rows, Kind::String, vr)?;
+    let row = find(rows, Type::String, vr)?;
     settable(row, state)?;
     match row.role {
         Role::Text { set, .. } => set(d, text),
-        _ => return Err(unknown(Kind::String, vr)),
+        _ => return Err(unknown(Type::String, vr)),
     }
     Ok(row)
 }

@@ -11,7 +11,7 @@ pub enum Value {
     Boolean(bool),
 }
 
-/// FMI base type of a variable.
+/// FMI base type of a variable read and written as a [`Value`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
     /// Real.
@@ -20,18 +20,31 @@ pub enum Kind {
     Integer,
     /// Boolean.
     Boolean,
+}
+
+/// Any FMI base type, String included.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    /// Real, Integer or Boolean.
+    Scalar(Kind),
     /// String.
     String,
 }
 
-impl Kind {
+impl Type {
     /// Element name of the type in modelDescription.xml.
     pub fn tag(self) -> &'static str {
         match self {
-            Kind::Real => "Real",
-            Kind::Integer => "Integer",
-            Kind::Boolean => "Boolean",
-            Kind::String => "String",
+            Type::Scalar(Kind::Real) => "Real",
+            Type::Scalar(Kind::Integer) => "Integer",
+            Type::Scalar(Kind::Boolean) => "Boolean",
+            Type::String => "String",
         }
+    }
+}
+
+impl From<Kind> for Type {
+    fn from(kind: Kind) -> Self {
+        Type::Scalar(kind)
     }
 }

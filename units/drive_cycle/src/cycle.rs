@@ -138,7 +138,7 @@ impl Recorded {
         if time.len() < 2 || time.len() != speed.len() {
             return Err("a recorded cycle needs at least two (time, speed) rows".into());
         }
-        if let Some(v) = speed.iter().find(|v| !(**v >= 0.0)) {
+        if let Some(v) = speed.iter().find(|v| v.is_nan() || **v < 0.0) {
             return Err(format!("a recorded speed of {v} m/s is negative"));
         }
         let mut cumulative = vec![0.0; time.len()];

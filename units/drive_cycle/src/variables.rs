@@ -3,7 +3,7 @@
 
 use escooter::fmi2::description::{self, ModelInfo, ScalarVariable, Unit};
 use escooter::fmi2::table::{Role, Row};
-use escooter::fmi2::value::{Kind, Value};
+use escooter::fmi2::value::{Kind, Type, Value};
 
 use crate::model::Data;
 
@@ -27,7 +27,7 @@ macro_rules! param {
         Row {
             name: $name,
             vr: $vr,
-            kind: Kind::Real,
+            kind: Type::Scalar(Kind::Real),
             role: Role::Parameter {
                 get: |d| Value::Real(d.params.$field),
                 set: |d, v| d.params.$field = real(v),
@@ -45,7 +45,7 @@ macro_rules! output {
         Row {
             name: $name,
             vr: $vr,
-            kind: Kind::Real,
+            kind: Type::Scalar(Kind::Real),
             role: Role::Output {
                 get: |d| Value::Real(d.sample().$field),
                 dependencies: &[],
@@ -111,7 +111,7 @@ pub static VARIABLES: &[Row<Data>] = &[
     Row {
         name: "cycle.repeat",
         vr: 7,
-        kind: Kind::Boolean,
+        kind: Type::Scalar(Kind::Boolean),
         role: Role::Parameter {
             get: |d| Value::Boolean(d.params.repeat),
             set: |d, v| d.params.repeat = matches!(v, Value::Boolean(true)),
@@ -124,7 +124,7 @@ pub static VARIABLES: &[Row<Data>] = &[
     Row {
         name: "cycle.file",
         vr: 8,
-        kind: Kind::String,
+        kind: Type::String,
         role: Role::Text {
             get: |d| &d.params.file,
             set: |d, v| d.params.file = v.to_string(),

@@ -65,11 +65,18 @@ impl Unit {
             unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut v) };
             v
         };
-        assert_eq!(unsafe { fmi2DoStep(self.c, now, t - now, fmi2True) }, fmi2OK);
+        assert_eq!(
+            unsafe { fmi2DoStep(self.c, now, t - now, fmi2True) },
+            fmi2OK
+        );
     }
     /// (speed, acceleration, distance)
     fn sample(&self) -> [f64; 3] {
-        [self.get(SPEED_VR), self.get(ACCELERATION_VR), self.get(DISTANCE_VR)]
+        [
+            self.get(SPEED_VR),
+            self.get(ACCELERATION_VR),
+            self.get(DISTANCE_VR),
+        ]
     }
 }
 
@@ -81,7 +88,10 @@ impl Drop for Unit {
 
 fn close(a: [f64; 3], b: [f64; 3]) {
     for k in 0..3 {
-        assert!((a[k] - b[k]).abs() <= 1e-9 * b[k].abs().max(1.0), "{a:?} != {b:?}");
+        assert!(
+            (a[k] - b[k]).abs() <= 1e-9 * b[k].abs().max(1.0),
+            "{a:?} != {b:?}"
+        );
     }
 }
 
@@ -124,10 +134,7 @@ fn defaults_stop_after_the_trip() {
     let v = 20.0 / 3.6;
     let stop = v / 1.0 + 2000.0 / v + v / 3.0;
     u.step_to(stop + 100.0);
-    close(
-        u.sample(),
-        [0.0, 0.0, v * v / 2.0 + 2000.0 + v * v / 6.0],
-    );
+    close(u.sample(), [0.0, 0.0, v * v / 2.0 + 2000.0 + v * v / 6.0]);
 }
 
 #[test]
@@ -150,7 +157,11 @@ fn distance_is_the_integral_of_speed() {
 #[test]
 fn recorded_cycle_is_interpolated() {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("c.csv"), "time,speed\n0,0\n10,5\n20,5\n24,1\n").unwrap();
+    std::fs::write(
+        dir.path().join("c.csv"),
+        "time,speed\n0,0\n10,5\n20,5\n24,1\n",
+    )
+    .unwrap();
     let u = Unit::new(Some(&format!("file://{}", dir.path().display())));
     let file = c"c.csv".as_ptr();
     assert_eq!(unsafe { fmi2SetString(u.c, &8, 1, &file) }, fmi2OK);
@@ -187,19 +198,41 @@ fn misuse_is_refused() {
     let u = Unit::new(None);
     u.start();
     assert_eq!(u.set(1, 3.0), fmi2Error, "fixed after initialisation");
-    assert_eq!(unsafe { fmi2DoStep(u.c, 5.0, 1.0, fmi2True) }, fmi2Error, "wrong time");
+    assert_eq!(
+        unsafe { fmi2DoStep(u.c, 5.0, 1.0, fmi2True) },
+        fmi2Error,
+        "wrong time"
+    );
     assert_eq!(unsafe { fmi2DoStep(u.c, 0.0, -1.0, fmi2True) }, fmi2Error);
-    assert_eq!(unsafe { fmi2GetReal(u.c, &SPEED_VR, 1, null_mut()) }, fmi2Error);
-    assert_eq!(unsafe { fmi2DoStep(null_mut(), 0.0, 1.0, fmi2True) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2GetReal(u.c, &SPEED_VR, 1, null_mut()) },
+        fmi2Error
+    );
+    assert_eq!(
+        unsafe { fmi2DoStep(null_mut(), 0.0, 1.0, fmi2True) },
+        fmi2Error
+    );
     let missing = Unit::new(Some("file:///nonexistent"));
     let file = c"none.csv".as_ptr();
     assert_eq!(unsafe { fmi2SetString(missing.c, &8, 1, &file) }, fmi2OK);
     unsafe {
         assert_eq!(fmi2EnterInitializationMode(missing.c), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(missing.c), fmi2Error, "no such file");
+        assert_eq!(
+            fmi2ExitInitializationMode(missing.c),
+            fmi2Error,
+            "no such file"
+        );
     }
     let bad_guid = unsafe {
-        fmi2Instantiate(c"x".as_ptr(), fmi2CoSimulation, c"{0}".as_ptr(), null(), &*callbacks(), 0, 0)
+        fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            c"{0}".as_ptr(),
+            null(),
+            &*callbacks(),
+            0,
+            0,
+        )
     };
     assert!(bad_guid.is_null());
 }
@@ -217,20 +250,32 @@ fn states_are_saved_restored_and_serialized() {
     assert_eq!(unsafe { fmi2SetFMUstate(u.c, s) }, fmi2OK);
     close(u.sample(), at5);
     let mut size = 0;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(u.c, s, &mut size) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(u.c, s, &mut size) },
+        fmi2OK
+    );
     let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(u.c, s, bytes.as_mut_ptr(), size) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(u.c, s, bytes.as_mut_ptr(), size) },
+        fmi2OK
+    );
     // Into a fresh instance: same time, same outputs, and it steps on.
     let v = Unit::new(None);
     let mut t: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(v.c, bytes.as_ptr(), size, &mut t) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(v.c, bytes.as_ptr(), size, &mut t) },
+        fmi2OK
+    );
     assert_eq!(unsafe { fmi2SetFMUstate(v.c, t) }, fmi2OK);
     close(v.sample(), at5);
     v.step_to(10.0);
     close(v.sample(), [5.0, 0.0, 22.5]);
     bytes[size / 2] ^= 1;
     let mut w: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(v.c, bytes.as_ptr(), size, &mut w) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(v.c, bytes.as_ptr(), size, &mut w) },
+        fmi2Error
+    );
     unsafe {
         assert_eq!(fmi2FreeFMUstate(u.c, &mut s), fmi2OK);
         assert_eq!(fmi2FreeFMUstate(v.c, &mut t), fmi2OK);
@@ -240,7 +285,10 @@ fn states_are_saved_restored_and_serialized() {
 
 #[test]
 fn checked_in_model_description_is_current() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/drive_cycle.xml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/drive_cycle.xml"
+    );
     let checked_in = std::fs::read_to_string(path).unwrap();
     assert!(
         checked_in == model_description(),

@@ -18,7 +18,9 @@ impl Spline {
         if n < 2 || y.len() != n {
             return Err("a profile needs at least two (distance, height) rows".into());
         }
-        if x.windows(2).any(|w| !(w[1] > w[0])) {
+        if x.windows(2)
+            .any(|w| w[0].is_nan() || w[1].is_nan() || w[1] <= w[0])
+        {
             return Err("profile distances must increase strictly".into());
         }
         // Thomas algorithm on the tridiagonal system of the interior second derivatives:

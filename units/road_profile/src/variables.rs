@@ -3,7 +3,7 @@
 
 use escooter::fmi2::description::{self, ModelInfo, ScalarVariable, Unit};
 use escooter::fmi2::table::{Role, Row};
-use escooter::fmi2::value::{Kind, Value};
+use escooter::fmi2::value::{Kind, Type, Value};
 
 use crate::model::Data;
 
@@ -27,7 +27,7 @@ pub static VARIABLES: &[Row<Data>] = &[
     Row {
         name: "profile.file",
         vr: 1,
-        kind: Kind::String,
+        kind: Type::String,
         role: Role::Text {
             get: |d| &d.params.file,
             set: |d, v| d.params.file = v.to_string(),
@@ -40,7 +40,7 @@ pub static VARIABLES: &[Row<Data>] = &[
     Row {
         name: "profile.scale",
         vr: 2,
-        kind: Kind::Real,
+        kind: Type::Scalar(Kind::Real),
         role: Role::Parameter {
             get: |d| Value::Real(d.params.scale),
             set: |d, v| d.params.scale = real(v),
@@ -53,7 +53,7 @@ pub static VARIABLES: &[Row<Data>] = &[
     Row {
         name: "distance",
         vr: DISTANCE_VR,
-        kind: Kind::Real,
+        kind: Type::Scalar(Kind::Real),
         role: Role::Input {
             get: |d| d.distance,
             set: |d, v| d.distance = v,
@@ -66,7 +66,7 @@ pub static VARIABLES: &[Row<Data>] = &[
     Row {
         name: "road_height",
         vr: ROAD_HEIGHT_VR,
-        kind: Kind::Real,
+        kind: Type::Scalar(Kind::Real),
         role: Role::Output {
             get: |d| Value::Real(d.eval().0),
             dependencies: &[DISTANCE_VR],
@@ -79,7 +79,7 @@ pub static VARIABLES: &[Row<Data>] = &[
     Row {
         name: "road_slope",
         vr: ROAD_SLOPE_VR,
-        kind: Kind::Real,
+        kind: Type::Scalar(Kind::Real),
         role: Role::Output {
             get: |d| Value::Real(d.eval().1),
             dependencies: &[DISTANCE_VR],

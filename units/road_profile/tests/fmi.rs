@@ -86,7 +86,10 @@ fn linear_profiles_are_reproduced_and_flat_beyond_the_ends() {
     for s in [0.0, 0.5, 1.0, 2.2, 3.25, 3.5] {
         let (h, slope) = u.at(s);
         assert!((h - 2.0 * (0.01 + 0.02 * s)).abs() < 1e-15, "{s}: {h}");
-        assert!((slope - 0.04).abs() < 1e-14 || s == 0.0 || s == 3.5, "{s}: {slope}");
+        assert!(
+            (slope - 0.04).abs() < 1e-14 || s == 0.0 || s == 3.5,
+            "{s}: {slope}"
+        );
     }
     assert_eq!(u.at(-1.0), (0.02, 0.0));
     assert_eq!(u.at(10.0), (0.16, 0.0));
@@ -150,13 +153,22 @@ fn states_are_saved_restored_and_serialized() {
     assert_eq!(unsafe { fmi2SetFMUstate(u.c, s) }, fmi2OK);
     assert_eq!((u.get(ROAD_HEIGHT_VR), u.get(ROAD_SLOPE_VR)), at);
     let mut size = 0;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(u.c, s, &mut size) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(u.c, s, &mut size) },
+        fmi2OK
+    );
     let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(u.c, s, bytes.as_mut_ptr(), size) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(u.c, s, bytes.as_mut_ptr(), size) },
+        fmi2OK
+    );
     // A fresh instance whose own resource differs takes the saved profile.
     let v = unit("0,5\n1,5\n");
     let mut t: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2DeSerializeFMUstate(v.c, bytes.as_ptr(), size, &mut t) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(v.c, bytes.as_ptr(), size, &mut t) },
+        fmi2OK
+    );
     assert_eq!(unsafe { fmi2SetFMUstate(v.c, t) }, fmi2OK);
     assert_eq!((v.get(ROAD_HEIGHT_VR), v.get(ROAD_SLOPE_VR)), at);
     unsafe {
@@ -167,7 +179,10 @@ fn states_are_saved_restored_and_serialized() {
 
 #[test]
 fn checked_in_model_description_is_current() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/road_profile.xml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/road_profile.xml"
+    );
     let checked_in = std::fs::read_to_string(path).unwrap();
     assert!(
         checked_in == model_description(),
