@@ -165,10 +165,10 @@ fn recorded_cycle_is_interpolated() {
     let u = Unit::new(Some(&format!("file://{}", dir.path().display())));
     let file = c"c.csv".as_ptr();
     assert_eq!(unsafe { fmi2SetString(u.c, &8, 1, &file) }, fmi2OK);
+    u.start();
     let mut back: fmi2String = null();
     assert_eq!(unsafe { fmi2GetString(u.c, &8, 1, &mut back) }, fmi2OK);
     assert_eq!(unsafe { CStr::from_ptr(back) }, c"c.csv");
-    u.start();
     let cases = [
         (4.0, [2.0, 0.5, 4.0]),
         (15.0, [5.0, 0.0, 25.0 + 25.0]),
