@@ -152,7 +152,7 @@ impl Recorded {
             cumulative,
             offset: 0.0,
         };
-        r.offset = r.from_first(0.0).distance;
+        r.offset = r.since_first(0.0).distance;
         Ok(r)
     }
 
@@ -161,7 +161,7 @@ impl Recorded {
         (&self.time, &self.speed)
     }
 
-    fn from_first(&self, t: f64) -> Sample {
+    fn since_first(&self, t: f64) -> Sample {
         let (x, y, c) = (&self.time, &self.speed, &self.cumulative);
         let n = x.len() - 1;
         if t < x[0] {
@@ -191,7 +191,7 @@ impl Recorded {
 
     /// The profile at time `t` [s].
     pub fn sample(&self, t: f64) -> Sample {
-        let mut s = self.from_first(t);
+        let mut s = self.since_first(t);
         s.distance -= self.offset;
         s
     }
