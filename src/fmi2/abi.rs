@@ -73,9 +73,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 categories: *const fmi2String,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `categories` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `categories` as
+                // the FMI 2.0 standard defines them for this call; `with_instance` checks `c` and
+                // each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(
                         c,
@@ -169,9 +169,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value`
+                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c`
+                // and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Get, "fmi2GetReal", |i| {
                         get(i, Kind::Real, vr, n, value, real_of)
@@ -186,9 +186,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value`
+                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c`
+                // and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Get, "fmi2GetInteger", |i| {
                         get(i, Kind::Integer, vr, n, value, integer_of)
@@ -203,9 +203,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value`
+                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c`
+                // and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Get, "fmi2GetBoolean", |i| {
                         get(i, Kind::Boolean, vr, n, value, boolean_of)
@@ -220,9 +220,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 value: *mut fmi2String,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `_value` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `_value`
+                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c`
+                // and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Get, "fmi2GetString", |i| {
                         get_strings(i, vr, n, value)
@@ -237,9 +237,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 value: *const fmi2Real,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value`
+                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c`
+                // and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::SetInput, "fmi2SetReal", |i| {
                         set(i, Kind::Real, vr, n, value, Value::Real)
@@ -254,9 +254,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 value: *const fmi2Integer,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value`
+                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c`
+                // and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::SetInput, "fmi2SetInteger", |i| {
                         set(i, Kind::Integer, vr, n, value, Value::Integer)
@@ -271,9 +271,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 value: *const fmi2Boolean,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `value`
+                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c`
+                // and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::SetInput, "fmi2SetBoolean", |i| {
                         set(i, Kind::Boolean, vr, n, value, |b| {
@@ -290,9 +290,9 @@ macro_rules! export_fmi2 {
                 n: usize,
                 value: *const fmi2String,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `_value` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `_value`
+                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c`
+                // and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::SetInput, "fmi2SetString", |i| {
                         set_strings(i, vr, n, value)
@@ -305,9 +305,9 @@ macro_rules! export_fmi2 {
                 c: fmi2Component,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `state` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `state` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::FmuState, "fmi2GetFMUstate", |i| {
                         get_state(i, state)
@@ -334,9 +334,9 @@ macro_rules! export_fmi2 {
                 c: fmi2Component,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `state` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `state` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::FmuState, "fmi2FreeFMUstate", |_| {
                         free_state::<Model>(state)
@@ -350,9 +350,9 @@ macro_rules! export_fmi2 {
                 state: fmi2FMUstate,
                 size: *mut usize,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `size` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `size` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(
                         c,
@@ -370,9 +370,9 @@ macro_rules! export_fmi2 {
                 bytes: *mut fmi2Byte,
                 size: usize,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `bytes` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `bytes` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::FmuState, "fmi2SerializeFMUstate", |_| {
                         serialize_state::<Model>(state, bytes, size)
@@ -387,9 +387,9 @@ macro_rules! export_fmi2 {
                 size: usize,
                 state: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `bytes`, `state` as the FMI
-                // 2.0 standard defines them for this call; `with_instance` checks `c` and each callee checks
-                // its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `bytes`,
+                // `state` as the FMI 2.0 standard defines them for this call; `with_instance`
+                // checks `c` and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::FmuState, "fmi2DeSerializeFMUstate", |_| {
                         deserialize_state::<Model>(bytes, size, state)
@@ -407,9 +407,9 @@ macro_rules! export_fmi2 {
                 _dv_known: *const fmi2Real,
                 _dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `_unknowns`, `_knowns`,
-                // `_dv_known`, `_dv_unknown` as the FMI 2.0 standard defines them for this call;
-                // `with_instance` checks `c` and each callee checks its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `_unknowns`,
+                // `_knowns`, `_dv_known`, `_dv_unknown` as the FMI 2.0 standard defines them for
+                // this call; `with_instance` checks `c` and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(
                         c,
@@ -428,9 +428,9 @@ macro_rules! export_fmi2 {
                 order: *const fmi2Integer,
                 value: *const fmi2Real,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `order`, `value` as
-                // the FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each callee
-                // checks its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `vr`, `order`,
+                // `value` as the FMI 2.0 standard defines them for this call; `with_instance`
+                // checks `c` and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(
                         c,
@@ -449,9 +449,9 @@ macro_rules! export_fmi2 {
                 _order: *const fmi2Integer,
                 _value: *mut fmi2Real,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `_vr`, `_order`, `_value`
-                // as the FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
-                // callee checks its pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `_vr`,
+                // `_order`, `_value` as the FMI 2.0 standard defines them for this call;
+                // `with_instance` checks `c` and each callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(
                         c,
@@ -495,9 +495,9 @@ macro_rules! export_fmi2 {
                 kind: fmi2StatusKind,
                 value: *mut fmi2Status,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Status, "fmi2GetStatus", |_| {
                         status(value, (kind == fmi2DoStepStatus).then_some(fmi2OK), kind)
@@ -511,9 +511,9 @@ macro_rules! export_fmi2 {
                 kind: fmi2StatusKind,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Status, "fmi2GetRealStatus", |i| {
                         status(
@@ -531,9 +531,9 @@ macro_rules! export_fmi2 {
                 kind: fmi2StatusKind,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Status, "fmi2GetIntegerStatus", |_| {
                         status(value, None, kind)
@@ -547,9 +547,9 @@ macro_rules! export_fmi2 {
                 kind: fmi2StatusKind,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Status, "fmi2GetBooleanStatus", |_| {
                         status(value, (kind == fmi2Terminated).then_some(fmi2False), kind)
@@ -563,9 +563,9 @@ macro_rules! export_fmi2 {
                 kind: fmi2StatusKind,
                 value: *mut fmi2String,
             ) -> fmi2Status {
-                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the FMI 2.0
-                // standard defines them for this call; `with_instance` checks `c` and each callee checks its
-                // pointers.
+                // SAFETY: `c` is null or from fmi2Instantiate and the master passes `value` as the
+                // FMI 2.0 standard defines them for this call; `with_instance` checks `c` and each
+                // callee checks its pointers.
                 unsafe {
                     with_instance::<Model, _>(c, Call::Status, "fmi2GetStringStatus", |_| {
                         status(
