@@ -13,9 +13,9 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 from scipy.interpolate import CubicSpline
-from test_validate import fmutool_check
 
 from escooter_tools.paths import FMU, ROOT
+from test_validate import fmutool_check
 
 UNITS = {name: ROOT / "target" / "fmu" / f"{name}.fmu" for name in ("drive_cycle", "road_profile")}
 
