@@ -1,0 +1,238 @@
+"""The commute system (drive cycle -> scooter <-> road unit) as SSP and OSP, under two engines.
+
+The SSP is built from the FMUs in target/fmu/ (or $ESCOOTER_FMU_DIR) into a temporary folder.
+Each run covers the first 20 s: the start from standstill, the acceleration and cruise, so
+every connection carries a value that changes.
+"""
+
+import os
+import zipfile
+from pathlib import Path
+
+import fmpy
+import numpy as np
+import pytest
+from lxml import etree
+
+from escooter_tools.system import ssd as ssd_module
+from escooter_tools.system.build import STOP_TIME
+from escooter_tools.system.engines import connector_types, run_ecos, run_libcosim
+from escooter_tools.system.osp import write_osp
+from escooter_tools.system.ssd import write_ssp
+from escooter_tools.system.structure import (
+    CONNECTIONS,
+    FMU_DIR,
+    ROAD_CLASSES,
+    STEP,
+    TRIP,
+    Connection,
+    check_no_algebraic_loop,
+    feedthrough,
+    fmu_paths,
+    missing_fmus,
+)
+
+SCHEMAS = Path(fmpy.__file__).parent / "ssp" / "schema"
+T_END = 20.0
+N = int(round(T_END / STEP))
+
+
+@pytest.fixture(scope="module")
+def fmus() -> dict[str, Path]:
+    folder = Path(os.environ.get("ESCOOTER_FMU_DIR", FMU_DIR))
+    missing = missing_fmus(folder)
+    if missing:
+        pytest.fail(f"{missing} missing: build them with tools/build-fmu", pytrace=False)
+    return fmu_paths(folder)
+
+
+@pytest.fixture(scope="module")
+def ssp(fmus, tmp_path_factory) -> Path:
+    path = tmp_path_factory.mktemp("ssp") / "commute.ssp"
+    write_ssp(path, fmus, STOP_TIME)
+    return path
+
+
+@pytest.fixture(scope="module")
+def ports(ssp) -> list[tuple[str, str]]:
+    """Every output of every component, and every connected input."""
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    outs = [(c.get("name"), k.get("name")) for c in root.iter(f"{{{ssd_module.SSD}}}Component")
+            for k in c.iter(f"{{{ssd_module.SSD}}}Connector") if k.get("kind") == "output"]
+    types = connector_types(ssp)
+    outs = [p for p in outs if types[p] in ("Real", "Integer", "Boolean")]
+    return outs + [c.end for c in CONNECTIONS]
+
+
+@pytest.fixture(scope="module")
+def runs(ssp, ports):
+    """engine -> parameter set -> Run, each run once."""
+    cache: dict = {}
+
+    def get(engine: str, set_name: str = "commute"):
+        key = (engine, set_name)
+        if key not in cache:
+            runner = run_libcosim if engine == "libcosim" else run_ecos
+            cache[key] = runner(ssp, ports, T_END, STEP, set_name)
+        return cache[key]
+
+    return get
+
+
+def schema(name: str) -> etree.XMLSchema:
+    return etree.XMLSchema(etree.parse(str(SCHEMAS / name)))
+
+
+# ------------------------------------------------------------------------------ the documents
+
+def test_ssd_validates_against_the_ssp_1_0_schema(ssp):
+    with zipfile.ZipFile(ssp) as z:
+        doc = etree.fromstring(z.read("SystemStructure.ssd"))
+    xsd = schema("SystemStructureDescription.xsd")
+    assert xsd.validate(doc), str(xsd.error_log)
+    assert doc.get("version") == "1.0"
+
+
+def test_every_ssv_validates_against_the_ssp_1_0_schema(ssp):
+    xsd = schema("SystemStructureParameterValues.xsd")
+    with zipfile.ZipFile(ssp) as z:
+        names = [n for n in z.namelist() if n.endswith(".ssv")]
+        assert len(names) == 3 * (1 + len(ROAD_CLASSES))
+        for name in names:
+            assert xsd.validate(etree.fromstring(z.read(name))), f"{name}: {xsd.error_log}"
+
+
+def test_schema_check_rejects_a_broken_ssd(ssp):
+    """The validation can fail: a connector of a kind SSP 1.0 does not know is refused."""
+    with zipfile.ZipFile(ssp) as z:
+        doc = etree.fromstring(z.read("SystemStructure.ssd"))
+    next(doc.iter(f"{{{ssd_module.SSD}}}Connector")).set("kind", "sideways")
+    assert not schema("SystemStructureDescription.xsd").validate(doc)
+
+
+def test_archive_holds_the_fmus_and_every_referenced_file(ssp, fmus):
+    with zipfile.ZipFile(ssp) as z:
+        names = set(z.namelist())
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+        for path in fmus.values():
+            assert z.read(f"resources/{path.name}") == path.read_bytes()
+    sources = [e.get("source") for e in root.iter() if e.get("source")]
+    assert len(sources) == 6  # three FMUs, three SSV bindings
+    assert all(s in names for s in sources), sorted(set(sources) - names)
+
+
+def test_scooter_component_and_connections(ssp):
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    comps = {c.get("name"): c.get("source") for c in root.iter(f"{{{ssd_module.SSD}}}Component")}
+    assert comps["scooter"] == "resources/escooter.fmu"
+    conns = {((c.get("startElement"), c.get("startConnector")),
+              (c.get("endElement"), c.get("endConnector")))
+             for c in root.iter(f"{{{ssd_module.SSD}}}Connection")}
+    assert conns == {(("cycle", "speed"), ("scooter", "speed")),
+                     (("scooter", "distance"), ("road", "distance")),
+                     (("road", "road_height"), ("scooter", "road_height"))}
+
+
+def test_omsimulator_annotation_carries_a_fixed_step_master(ssp):
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    system = root.find(f"{{{ssd_module.SSD}}}System")
+    annotation = system.find(f"{{{ssd_module.SSD}}}Annotations/{{{ssd_module.SSC}}}Annotation")
+    assert annotation.get("type") == "org.openmodelica"
+    oms = ssd_module.OMS
+    master = annotation.find(f"{{{oms}}}Annotations/{{{oms}}}SimulationInformation/"
+                             f"{{{oms}}}FixedStepMaster")
+    assert master is not None
+    assert float(master.get("stepSize")) == STEP
+
+
+def test_no_algebraic_loop_and_the_check_can_fail(fmus):
+    check_no_algebraic_loop(fmus)
+    # the scooter's road_height feeds tire.front_force directly; fed back to the road's input,
+    # the loop road.distance -> road.road_height -> scooter.road_height -> ... closes
+    loop = (*CONNECTIONS, Connection(("scooter", "tire.front_force"), ("road", "distance")))
+    with pytest.raises(ValueError, match="algebraic loop"):
+        check_no_algebraic_loop(fmus, loop)
+
+
+# ------------------------------------------------------------------------------ the engines
+
+@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+def test_default_parameter_set_is_applied(runs, engine):
+    run = runs(engine)
+    speed = run["cycle.speed"]
+    assert speed.max() == pytest.approx(TRIP["cycle.v_cruise"], rel=1e-12)
+    assert np.all(speed[run.time <= TRIP["cycle.t_start"] - STEP] == 0.0)
+    assert np.ptp(run["road.road_height"]) > 1e-4  # the road unit's profile is on
+
+
+@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+def test_road_class_set_switches_the_road_unit_off(runs, engine):
+    run = runs(engine, "CD")
+    assert np.all(run["road.road_height"] == 0.0)
+    assert np.all(run["scooter.road_height"] == 0.0)
+    # the built-in CD road shakes the scooter much more than the flat start of the commute
+    assert run["scooter.comfort.index"][-1] > 2 * runs(engine)["scooter.comfort.index"][-1]
+
+
+# Which step's output an engine shows on the receiving input after a step: libcosim's observer
+# shows the value the step just taken used (the output one step earlier); ecos shows the value
+# already passed on for the next step, except behind the road unit, whose feedthrough output it
+# reads before passing the new distance.
+LAG = {("libcosim", c.end): 1 for c in CONNECTIONS}
+LAG.update({("ecos", ("scooter", "speed")): 0, ("ecos", ("road", "distance")): 0,
+            ("ecos", ("scooter", "road_height")): 1})
+
+
+@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+@pytest.mark.parametrize("conn", CONNECTIONS, ids=lambda c: f"{'.'.join(c.start)}->"
+                         f"{'.'.join(c.end)}")
+def test_connection_carries_the_value(runs, engine, conn):
+    run = runs(engine)
+    sent, received = run.values[conn.start], run.values[conn.end]
+    assert np.ptp(sent) > 1e-4, "the connection carries a value that changes"
+    lag = LAG[(engine, conn.end)]
+    np.testing.assert_array_equal(received[lag:], sent[:N - lag])
+    # and not with the other offset: the comparison tells the steps apart
+    other = 1 - lag
+    assert np.max(np.abs(received[other:] - sent[:N - other])) > 0
+
+
+@pytest.mark.parametrize("set_name", ["commute", "CD"])
+def test_engines_agree_on_every_state_output(runs, ports, fmus, set_name):
+    """Every output that depends on no input directly (the state, the ISO 2631-1 results, the
+    distance) is the same under both engines: they drive the FMUs with the same inputs. An
+    output with direct feedthrough (feet.a_z, the road unit's road_height) is read with the
+    inputs of the step taken (libcosim) or of the next (ecos), so it is left out."""
+    a, b = runs("libcosim", set_name), runs("ecos", set_name)
+    np.testing.assert_allclose(a.time, b.time, rtol=0, atol=1e-9)
+    through = {name: feedthrough(path) for name, path in fmus.items()}
+    compared = [p for p in ports if p[1] in through[p[0]] and not through[p[0]][p[1]]]
+    assert ("scooter", "comfort.index") in compared and ("scooter", "distance") in compared
+    assert len(compared) > 40
+    for port in compared:
+        np.testing.assert_allclose(a.values[port], b.values[port], rtol=0, atol=1e-9,
+                                   err_msg=".".join(port))
+
+
+def test_osp_structure_runs_like_the_ssp(fmus, ssp, tmp_path):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    path = write_osp(tmp_path / "osp", fmus)
+    execution = CosimExecution.from_osp_config_file(str(path))
+    index = {i.name.decode(): i.index for i in execution.slave_infos()}
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(index["scooter"])}
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    names = ["distance", "comfort.index", "feet.a_z", "road.phi0"]
+    got = []
+    for _ in range(N):
+        assert execution.step()
+        got.append(observer.last_real_values(index["scooter"], [refs[n] for n in names]))
+    table = np.asarray(got)
+    want = run_libcosim(ssp, [("scooter", n) for n in names], T_END, STEP)
+    for j, name in enumerate(names):
+        np.testing.assert_array_equal(table[:, j], want.values[("scooter", name)], name)

@@ -1,0 +1,49 @@
+"""Writes target/ssp/commute.ssp and target/ssp/commute-osp/ from the FMUs in target/fmu/.
+
+    python -m escooter_tools.system.build [--fmu-dir target/fmu] [--out target/ssp]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from .osp import write_osp
+from .ssd import write_ssp
+from .structure import (
+    FMU_DIR,
+    SSP_DIR,
+    TRIP_LENGTH,
+    V_CRUISE,
+    check_no_algebraic_loop,
+    fmu_paths,
+    missing_fmus,
+)
+
+# the trip's duration with margin: 1 s wait, accelerate, cruise, brake, stand still
+STOP_TIME = float(round(TRIP_LENGTH / V_CRUISE + 20.0))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="escooter_tools.system.build", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--fmu-dir", type=Path, default=FMU_DIR)
+    p.add_argument("--out", type=Path, default=SSP_DIR)
+    args = p.parse_args(sys.argv[1:] if argv is None else argv)
+    missing = missing_fmus(args.fmu_dir)
+    if missing:
+        names = ", ".join(str(m) for m in missing)
+        print(f"system.build: {names} missing: commute.ssp not written", file=sys.stderr)
+        return 1
+    fmus = fmu_paths(args.fmu_dir)
+    check_no_algebraic_loop(fmus)
+    write_ssp(args.out / "commute.ssp", fmus, STOP_TIME)
+    write_osp(args.out / "commute-osp", fmus)
+    print(f"wrote {args.out / 'commute.ssp'} and {args.out / 'commute-osp'}/")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,141 @@
+"""The commute system once: its components, connections and parameter sets.
+
+Three FMUs: `cycle` (drive cycle: speed profile), `scooter` (this project's FMU) and `road`
+(road profile streamed by distance). The scooter's `distance` output has no direct feedthrough
+(its model structure lists no input dependency), so the loop cycle -> scooter -> road ->
+scooter is not algebraic: `check_no_algebraic_loop` asserts that from the model descriptions.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from fmpy import read_model_description
+
+from ..paths import ROOT
+
+FMU_DIR = ROOT / "target" / "fmu"
+SSP_DIR = ROOT / "target" / "ssp"
+SSP = SSP_DIR / "commute.ssp"
+OSP_DIR = SSP_DIR / "commute-osp"
+SYSTEM = "commute"
+STEP = 0.01
+"""Communication step of the system [s] (the scooter's default internal step divides it)."""
+
+# ISO 8608 road classes: Phi(Omega0) at Omega0 = 1 rad/m [m3], the scooter's road.phi0
+ROAD_CLASSES: dict[str, float] = {"AB": 2e-6, "BC": 8e-6, "CD": 32e-6, "DE": 128e-6,
+                                  "EF": 512e-6}
+
+# The 2 km trip: start after 1 s, 20 km/h, brake hard (4 m/s2) to stop at 2000 m
+TRIP_LENGTH = 2000.0
+V_CRUISE = 20.0 / 3.6
+DECEL = 4.0
+TRIP: dict[str, float | int] = {
+    "cycle.v_cruise": V_CRUISE,
+    "cycle.accel": 1.0,
+    "cycle.decel": DECEL,
+    "cycle.t_start": 1.0,
+    # cruise until the braking distance v^2 / (2 decel) is left before 2000 m
+    "cycle.cruise_distance": TRIP_LENGTH - V_CRUISE**2 / (2 * DECEL),
+    "cycle.t_stop": 5.0,
+    "cycle.repeat": 0,
+}
+
+
+@dataclass(frozen=True)
+class Component:
+    name: str
+    fmu: str
+    """File name in target/fmu/ (and under resources/ in the SSP)."""
+
+
+@dataclass(frozen=True)
+class Connection:
+    start: tuple[str, str]
+    end: tuple[str, str]
+
+
+@dataclass
+class ParameterSet:
+    """Start values per component: component -> variable -> value."""
+    name: str
+    description: str
+    values: dict[str, dict[str, float | int]] = field(default_factory=dict)
+
+
+COMPONENTS = (Component("cycle", "drive_cycle.fmu"), Component("scooter", "escooter.fmu"),
+              Component("road", "road_profile.fmu"))
+
+CONNECTIONS = (
+    Connection(("cycle", "speed"), ("scooter", "speed")),
+    Connection(("scooter", "distance"), ("road", "distance")),
+    Connection(("road", "road_height"), ("scooter", "road_height")),
+)
+
+
+def parameter_sets() -> dict[str, ParameterSet]:
+    """`commute` (the default: built-in road flat, the road unit's profile) and one set per
+    ISO 8608 class (the scooter's built-in road of that class, the road unit scaled to 0)."""
+    sets = {"commute": ParameterSet(
+        "commute", "the road unit's profile (1 km AB then 1 km CD); built-in road flat",
+        {"cycle": dict(TRIP), "scooter": {"road.phi0": 0.0}, "road": {"profile.scale": 1.0}})}
+    for cls, phi0 in ROAD_CLASSES.items():
+        sets[cls] = ParameterSet(
+            cls, f"the scooter's built-in ISO 8608 class {cls} road; road unit scaled to 0",
+            {"cycle": dict(TRIP), "scooter": {"road.phi0": phi0},
+             "road": {"profile.scale": 0.0}})
+    return sets
+
+
+def fmu_paths(fmu_dir: Path = FMU_DIR) -> dict[str, Path]:
+    return {c.name: fmu_dir / c.fmu for c in COMPONENTS}
+
+
+def missing_fmus(fmu_dir: Path = FMU_DIR) -> list[Path]:
+    return [p for p in fmu_paths(fmu_dir).values() if not p.is_file()]
+
+
+def feedthrough(fmu: Path) -> dict[str, set[str]]:
+    """output name -> the input names it depends on directly (model structure)."""
+    md = read_model_description(str(fmu))
+    out: dict[str, set[str]] = {}
+    for unknown in md.outputs:
+        deps = unknown.dependencies
+        if deps is None:  # no dependencies attribute: depends on every input
+            inputs = {v.name for v in md.modelVariables if v.causality == "input"}
+        else:
+            inputs = {v.name for v in deps if v.causality == "input"}
+        out[unknown.variable.name] = inputs
+    return out
+
+
+def check_no_algebraic_loop(fmus: Mapping[str, Path],
+                            connections: Sequence[Connection] = CONNECTIONS) -> None:
+    """Raise ValueError if the connections close a loop of direct feedthroughs."""
+    through = {name: feedthrough(path) for name, path in fmus.items()}
+    # edges between ports: an input feeds the outputs depending on it; a connection feeds
+    # its end input from its start output
+    edges: dict[tuple[str, str], set[tuple[str, str]]] = {}
+    for comp, outs in through.items():
+        for out, ins in outs.items():
+            for i in ins:
+                edges.setdefault((comp, i), set()).add((comp, out))
+    for c in connections:
+        edges.setdefault(c.start, set()).add(c.end)
+    state: dict[tuple[str, str], int] = {}
+
+    def visit(node: tuple[str, str], path: list[tuple[str, str]]) -> None:
+        state[node] = 1
+        for nxt in edges.get(node, ()):
+            if state.get(nxt) == 1:
+                loop = " -> ".join(".".join(n) for n in [*path, node, nxt])
+                raise ValueError(f"algebraic loop: {loop}")
+            if nxt not in state:
+                visit(nxt, [*path, node])
+        state[node] = 2
+
+    for node in list(edges):
+        if node not in state:
+            visit(node, [])
