@@ -236,3 +236,32 @@ def test_osp_structure_runs_like_the_ssp(fmus, ssp, tmp_path):
     want = run_libcosim(ssp, [("scooter", n) for n in names], T_END, STEP)
     for j, name in enumerate(names):
         np.testing.assert_array_equal(table[:, j], want.values[("scooter", name)], name)
+
+
+# ------------------------------------------------------------------------------ container FMU
+
+def test_container_fmu_runs_and_resolves_the_road_units_feedthrough(fmus, ssp, tmp_path):
+    """fmpy's container FMU of the same system: the speed chain (no direct feedthrough) is the
+    same as under libcosim; the road unit's road_height is computed from the distance of the
+    same communication point, one step earlier than libcosim passes it."""
+    from fmpy import simulate_fmu
+
+    from escooter_tools.system.container import OUTPUTS, write_container
+
+    path = tmp_path / "commute-container.fmu"
+    write_container(path, fmus)
+    res = simulate_fmu(str(path), stop_time=T_END, step_size=STEP, output_interval=STEP,
+                       output=[f"{c}.{n}" for c, n in OUTPUTS])
+    assert len(res) == N + 1  # t_0 ... t_N
+    ref = run_libcosim(ssp, OUTPUTS, T_END, STEP)
+    np.testing.assert_allclose(res["time"][1:], ref.time, rtol=0, atol=1e-9)
+    for port in [("cycle", "speed"), ("scooter", "distance")]:
+        np.testing.assert_allclose(res[".".join(port)][1:], ref.values[port], rtol=0,
+                                   atol=1e-9, err_msg=".".join(port))
+    road, scooter = res["road.road_height"], res["scooter.road_height"]
+    assert np.ptp(road) > 1e-4
+    np.testing.assert_array_equal(scooter, road)
+    np.testing.assert_allclose(road[:-1], ref["road.road_height"], rtol=0, atol=1e-15)
+    assert np.max(np.abs(road[1:] - ref["road.road_height"])) > 1e-6
+    # so the scooter's state differs from libcosim's, by a step of road delay
+    assert np.max(np.abs(res["scooter.body.z"][1:] - ref["scooter.body.z"])) > 1e-9

@@ -1,4 +1,5 @@
-"""Writes target/ssp/commute.ssp and target/ssp/commute-osp/ from the FMUs in target/fmu/.
+"""Writes target/ssp/commute.ssp, target/ssp/commute-osp/ and the container FMU
+target/ssp/commute-container.fmu from the FMUs in target/fmu/.
 
     python -m escooter_tools.system.build [--fmu-dir target/fmu] [--out target/ssp]
 """
@@ -10,6 +11,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from .container import write_container
 from .osp import write_osp
 from .ssd import write_ssp
 from .structure import (
@@ -41,7 +43,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     check_no_algebraic_loop(fmus)
     write_ssp(args.out / "commute.ssp", fmus, STOP_TIME)
     write_osp(args.out / "commute-osp", fmus)
-    print(f"wrote {args.out / 'commute.ssp'} and {args.out / 'commute-osp'}/")
+    write_container(args.out / "commute-container.fmu", fmus)
+    print(f"wrote {args.out / 'commute.ssp'}, {args.out / 'commute-osp'}/ and "
+          f"{args.out / 'commute-container.fmu'}")
     return 0
 
 
