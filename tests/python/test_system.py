@@ -265,3 +265,23 @@ def test_container_fmu_runs_and_resolves_the_road_units_feedthrough(fmus, ssp, t
     assert np.max(np.abs(road[1:] - ref["road.road_height"])) > 1e-6
     # so the scooter's state differs from libcosim's, by a step of road delay
     assert np.max(np.abs(res["scooter.body.z"][1:] - ref["scooter.body.z"])) > 1e-9
+
+
+# ------------------------------------------------------------------------------ tools/commute
+
+def test_commute_prints_the_verdicts_and_writes_csv_and_png(ssp, tmp_path, capsys):
+    from escooter_tools import commute
+
+    assert commute.main(["--ssp", str(ssp), "--stop-time", "5", "--out", str(tmp_path)]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith("e-scooter commute through the SSP system (libcosim")
+    for key in ("comfort.index", "health.index", "feet.awz_rms", "feet.vdv_z", "rear tyre"):
+        assert key in text
+    table = np.genfromtxt(tmp_path / "commute.csv", delimiter=",", names=True)
+    assert len(table) == 500
+    assert table["time"][-1] == pytest.approx(5.0)
+    # the verdict's last comfort line is the CSV's last comfort.index, as printed
+    final = f"{table['scootercomfortindex'][-1]:10.3f} m/s2 at the end"
+    assert final in text
+    png = (tmp_path / "commute.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
