@@ -27,6 +27,7 @@ from fmpy.model_description import (
     Unknown,
 )
 
+from .ssd import value_text
 from .structure import COMPONENTS, CONNECTIONS, STEP, parameter_sets
 
 OUTPUTS = [("cycle", "speed"), ("scooter", "distance"), ("scooter", "speed"),
@@ -52,7 +53,7 @@ def write_container(path: Path, fmus: Mapping[str, Path],
             inner = variables[comp][name]
             v = ModelVariable(name=f"{comp}.{name}", type=inner.type, causality="parameter",
                               variability="fixed", initial="exact")
-            v.start = str(value)
+            v.start = value_text(str(inner.type), value)
             mappings[v] = [(comps[comp], inner)]
     for comp, name in outputs:
         inner = variables[comp][name]

@@ -50,7 +50,7 @@ def connector_types(ssp: Path) -> dict[Port, str]:
     return out
 
 
-def overrides(set_name: str) -> dict[Port, float | int]:
+def overrides(set_name: str) -> dict[Port, float | int | bool]:
     """The values of a parameter set as (component, variable) -> value."""
     pset = parameter_sets()[set_name]
     return {(c, v): x for c, vals in pset.values.items() for v, x in vals.items()}
@@ -62,7 +62,7 @@ def n_steps(stop_time: float, step: float) -> int:
 
 def run_libcosim(ssp: Path, ports: Sequence[Port], stop_time: float, step: float = STEP,
                  set_name: str = "commute",
-                 extra: Mapping[Port, float | int] | None = None) -> Run:
+                 extra: Mapping[Port, float | int | bool] | None = None) -> Run:
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -98,7 +98,7 @@ def run_libcosim(ssp: Path, ports: Sequence[Port], stop_time: float, step: float
 
 def run_ecos(ssp: Path, ports: Sequence[Port], stop_time: float, step: float = STEP,
              set_name: str = "commute",
-             extra: Mapping[Port, float | int] | None = None) -> Run:
+             extra: Mapping[Port, float | int | bool] | None = None) -> Run:
     from ecospy import EcosLib, EcosSimulation
 
     EcosLib.set_log_level("warn")

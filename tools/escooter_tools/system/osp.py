@@ -12,7 +12,7 @@ from pathlib import Path
 
 from lxml import etree
 
-from .ssd import variable_types
+from .ssd import value_text, variable_types
 from .structure import COMPONENTS, CONNECTIONS, STEP, ParameterSet, parameter_sets
 
 OSP = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
@@ -35,7 +35,7 @@ def system_structure(fmus: Mapping[str, Path], pset: ParameterSet,
         for name, value in pset.values[comp.name].items():
             iv = etree.SubElement(initial, f"{{{OSP}}}InitialValue", variable=name)
             kind = OSP_TYPES[types[name]]
-            text = repr(float(value)) if kind == "Real" else str(int(value))
+            text = value_text(kind, value)
             etree.SubElement(iv, f"{{{OSP}}}{kind}", value=text)
     conns = etree.SubElement(root, f"{{{OSP}}}Connections")
     for c in CONNECTIONS:

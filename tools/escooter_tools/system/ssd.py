@@ -33,6 +33,16 @@ def q(ns: str, tag: str) -> str:
     return f"{{{ns}}}{tag}"
 
 
+def value_text(kind: str, value: object) -> str:
+    """A start value as the XML schemas write it: shortest round-trip real, integer, or
+    true/false."""
+    if kind == "Real":
+        return repr(float(value))  # type: ignore[arg-type]
+    if kind == "Boolean":
+        return "true" if value else "false"
+    return str(int(value))  # type: ignore[call-overload]
+
+
 def ssv_path(set_name: str, component: str) -> str:
     return f"resources/sets/{set_name}/{component}.ssv"
 
@@ -91,7 +101,7 @@ def parameter_values(pset: ParameterSet, component: str, types: Mapping[str, str
     for name, value in pset.values[component].items():
         p = etree.SubElement(params, q(SSV, "Parameter"), name=name)
         kind = TYPES[types[name]]
-        text = repr(float(value)) if kind == "Real" else str(int(value))
+        text = value_text(kind, value)
         etree.SubElement(p, q(SSV, kind), value=text)
     return bytes(etree.tostring(root, xml_declaration=True, encoding="UTF-8",
                                 pretty_print=True))

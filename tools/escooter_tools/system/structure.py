@@ -28,19 +28,21 @@ STEP = 0.01
 ROAD_CLASSES: dict[str, float] = {"AB": 2e-6, "BC": 8e-6, "CD": 32e-6, "DE": 128e-6,
                                   "EF": 512e-6}
 
-# The 2 km trip: start after 1 s, 20 km/h, brake hard (4 m/s2) to stop at 2000 m
+# The 2 km trip: stand 1 s, accelerate at 1 m/s2 to 20 km/h, cruise, brake hard (4 m/s2) to
+# stop at 2000 m, stand 5 s
 TRIP_LENGTH = 2000.0
 V_CRUISE = 20.0 / 3.6
+ACCEL = 1.0
 DECEL = 4.0
-TRIP: dict[str, float | int] = {
+TRIP: dict[str, float | int | bool] = {
     "cycle.v_cruise": V_CRUISE,
-    "cycle.accel": 1.0,
+    "cycle.accel": ACCEL,
     "cycle.decel": DECEL,
     "cycle.t_start": 1.0,
-    # cruise until the braking distance v^2 / (2 decel) is left before 2000 m
-    "cycle.cruise_distance": TRIP_LENGTH - V_CRUISE**2 / (2 * DECEL),
+    # the distance at cruise speed: the trip less the accelerating and the braking distance
+    "cycle.cruise_distance": TRIP_LENGTH - V_CRUISE**2 / (2 * ACCEL) - V_CRUISE**2 / (2 * DECEL),
     "cycle.t_stop": 5.0,
-    "cycle.repeat": 0,
+    "cycle.repeat": False,
 }
 
 
@@ -62,7 +64,7 @@ class ParameterSet:
     """Start values per component: component -> variable -> value."""
     name: str
     description: str
-    values: dict[str, dict[str, float | int]] = field(default_factory=dict)
+    values: dict[str, dict[str, float | int | bool]] = field(default_factory=dict)
 
 
 COMPONENTS = (Component("cycle", "drive_cycle.fmu"), Component("scooter", "escooter.fmu"),
