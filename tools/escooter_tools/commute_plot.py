@@ -42,13 +42,14 @@ def plot(run: Run, path: Path, set_name: str) -> None:
     ax1.legend(lines, [str(h.get_label()) for h in lines], loc="lower center", fontsize=8)
 
     # fore-aft under vertical: the vertical acceleration is the larger one on a rough road
-    ax2.plot(d, run["scooter.feet.a_x"], lw=0.3, color="C1", alpha=0.8, label="feet.a_x")
-    ax2.plot(d, run["scooter.feet.a_z"], lw=0.3, color="C0", alpha=0.6, label="feet.a_z")
+    ax2.plot(d, run["scooter.feet.a_x"], lw=0.3, color="C1", alpha=0.8, label="feet.a_x (fore-aft)")
+    ax2.plot(d, run["scooter.feet.a_z"], lw=0.3, color="C0", alpha=0.6, label="feet.a_z (vertical)")
     ax2.set_ylabel("feet acceleration [m/s²]")
     both = np.concatenate([run["scooter.feet.a_z"], run["scooter.feet.a_x"]])
     lim = float(np.percentile(np.abs(both), 99.9)) * 1.2
     ax2.set_ylim(-lim, lim)
-    ax2.legend(loc="upper left", fontsize=8)
+    for line in ax2.legend(loc="upper left", fontsize=8).get_lines():
+        line.set_linewidth(2.0)
 
     index = run["scooter.comfort.index"]
     top = max(3.0, float(index.max()) * 1.2)
