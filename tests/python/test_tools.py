@@ -71,3 +71,42 @@ def test_ride_writes_csv_and_plot(fmu, tmp_path, capsys):
     assert table["distance"][-1] == pytest.approx(60.0, rel=1e-9)
     png = (tmp_path / "ride.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 50_000
+
+
+def test_ensemble_interval_is_the_student_t_one():
+    from escooter_tools.ensemble import estimate
+
+    # n = 4, mean 2.5, s = sqrt(5/3); t(0.975, 3) = 3.182446305284263 (statistical tables).
+    e = estimate([1.0, 2.0, 3.0, 4.0])
+    assert e.mean == pytest.approx(2.5)
+    assert e.half_width == pytest.approx(3.182446305284263 * np.sqrt(5 / 3) / 2, rel=1e-12)
+    assert estimate([3.0]).half_width == np.inf
+
+
+def test_ensemble_says_when_the_category_is_not_settled():
+    from escooter_tools.ensemble import comfort_category, report
+
+    assert [comfort_category(a) for a in (0.3, 0.315, 0.7, 1.0, 1.3, 2.0)] == [0, 1, 2, 3, 4, 5]
+    common = {"feet.awz_rms": [1.0, 1.0], "feet.awx_rms": [0.5, 0.5], "health.index": [1.0, 1.0],
+              "feet.vdv_z": [5.0, 5.0], "feet.mtvv_z": [1.5, 1.5], "feet.crest_z": [3.0, 3.0],
+              "health.lower": [3.0, 3.0], "health.upper": [6.0, 6.0]}
+    settled = report({**common, "comfort.index": [1.40, 1.41]}, 20.0, 1000.0)
+    assert "4: very uncomfortable (settled at 95 %)" in settled
+    assert "0: below the caution zone (settled at 95 %)" in settled
+    # Mean 2.0, half-width 0.033: the interval straddles the edge 2.0 of band 5.
+    many = {k: v * 4 for k, v in common.items()}
+    straddling = report({**many, "comfort.index": [1.95, 2.05, 1.97, 2.03] * 2}, 20.0, 1000.0)
+    assert "comfort category   not settled at 95 %: 4 (very uncomfortable) to 5" in straddling
+
+
+def test_ride_ensemble_through_the_fmu(fmu, tmp_path, capsys):
+    assert ride.main(["--ensemble", "3", "--distance", "50", "--phi0", "3.2e-5",
+                      "--out", str(tmp_path), "--fmu", str(fmu)]) == 0
+    printed = capsys.readouterr().out
+    assert "ensemble of 3 road seeds" in printed and "comfort.index" in printed
+    table = np.genfromtxt(tmp_path / "ensemble.csv", delimiter=",", names=True)
+    assert list(table["roadseed"]) == [1, 2, 3]
+    values = table["comfortindex"]
+    assert len(set(values)) == 3, "each seed rides its own road"
+    mean = float(np.mean(values))
+    assert f"{mean:10.3f} ±" in printed

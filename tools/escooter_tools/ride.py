@@ -30,11 +30,16 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
                    help="communication step and output interval [s] (0.01)")
     p.add_argument("--phi0", type=float, default=None,
                    help="road.phi0, ISO 8608 PSD at 1 rad/m [m3] (FMU default: 2e-6, AB road)")
+    p.add_argument("--ensemble", type=int, default=0, metavar="N",
+                   help="ride N road seeds (1..N) and print each number as mean ± 95 %% "
+                        "confidence interval (docs/chaos.md: one rough lift-off ride is a sample)")
     p.add_argument("--out", type=Path, default=OUT, help="output folder (out/)")
     p.add_argument("--fmu", type=Path, default=FMU)
     args = p.parse_args(argv)
     if args.speed_kmh <= 0 or args.distance <= 0 or args.step <= 0:
         p.error("--speed-kmh, --distance and --step must be > 0")
+    if args.ensemble < 0 or args.ensemble == 1:
+        p.error("--ensemble needs at least 2 rides (0: one ride with its plot)")
     return args
 
 
@@ -97,11 +102,33 @@ def write_csv(res: Result, path: Path) -> None:
     np.savetxt(path, table, delimiter=",", header=",".join(names), comments="", fmt="%.17g")
 
 
+def ride_ensemble(args: argparse.Namespace) -> int:
+    from .ensemble import report, ride_seeds
+
+    speed = args.speed_kmh / 3.6
+    start_values: dict[str, object] = {"speed": speed}
+    if args.phi0 is not None:
+        start_values["road.phi0"] = args.phi0
+    seeds = list(range(1, args.ensemble + 1))
+    with Model(args.fmu) as model:
+        results = ride_seeds(model, seeds, args.distance / speed, start_values)
+    args.out.mkdir(parents=True, exist_ok=True)
+    names = list(results)
+    table = np.column_stack([seeds, *[results[n] for n in names]])
+    np.savetxt(args.out / "ensemble.csv", table, delimiter=",", comments="", fmt="%.17g",
+               header=",".join(["road.seed", *names]))
+    print(report(results, args.speed_kmh, args.distance))
+    print(f"wrote {args.out / 'ensemble.csv'}")
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = parse_args(sys.argv[1:] if argv is None else argv)
     if not args.fmu.is_file():
         print(f"ride: {args.fmu} is missing: build it with tools/build-fmu", file=sys.stderr)
         return 1
+    if args.ensemble:
+        return ride_ensemble(args)
     res = ride(args)
     args.out.mkdir(parents=True, exist_ok=True)
     write_csv(res, args.out / "ride.csv")
