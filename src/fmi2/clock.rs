@@ -6,6 +6,22 @@ use super::slave::Failure;
 /// Relative tolerance on currentCommunicationPoint and the stop time.
 const TIME_TOLERANCE: f64 = 1e-9;
 
+/// The checks of fmi2SetupExperiment's times every model shares: a finite start, and a stop
+/// (if defined) finite and not before it.
+pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), Failure> {
+    if !start.is_finite() {
+        return Err(Failure::error(format!("start time {start} is not finite")));
+    }
+    if let Some(stop) = stop {
+        if !(stop.is_finite() && stop >= start) {
+            return Err(Failure::error(format!(
+                "stop time {stop} must be finite and >= start time {start}"
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Start, stop and current time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Clock {
@@ -30,16 +46,7 @@ impl Default for Clock {
 impl Clock {
     /// fmi2SetupExperiment.
     pub fn setup(&mut self, start: f64, stop: Option<f64>) -> Result<(), Failure> {
-        if !start.is_finite() {
-            return Err(Failure::error(format!("start time {start} is not finite")));
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(Failure::error(format!(
-                    "stop time {stop} must be finite and >= start time {start}"
-                )));
-            }
-        }
+        check_experiment(start, stop)?;
         *self = Clock {
             start,
             stop,

@@ -84,16 +84,7 @@ pub const MAX_GRID_STEPS: f64 = 4_294_967_296.0; // 2^32, about 50 days at solve
 impl Scooter {
     /// fmi2SetupExperiment.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> CallResult {
-        if !start.is_finite() {
-            return Err(Failure::error(format!("start time {start} is not finite")));
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(Failure::error(format!(
-                    "stop time {stop} must be finite and >= start time {start}"
-                )));
-            }
-        }
+        super::clock::check_experiment(start, stop)?;
         self.data.start_time = start;
         self.data.stop_time = stop;
         Ok(fmi2OK)
