@@ -13,6 +13,7 @@
 
 use std::collections::HashMap;
 
+use super::contact_events::{self, DenseSystem};
 use super::discretize::{discretize, discretize_ladder};
 use super::dynamics::{
     coupled_accel_column_with, coupled_with, ContactMode, FilterInput, LinearSystem, MECH,
@@ -70,6 +71,8 @@ struct Drive {
     accel: f64,
     mode: ContactMode,
     grid: bool,
+    /// A piece of a located contact change: stepped by its Taylor series, not by matrices.
+    exact: bool,
 }
 
 /// The chain's continuous systems, one per contact mode, and where its filters sit.
@@ -82,6 +85,8 @@ struct ChainPlant {
     /// the handlebar's `a_x`).
     accel_column: nalgebra::DVector<f64>,
     wh: StateSpace,
+    /// Every mode's system, dense in the padded layout, for the pieces of a contact change.
+    dense: [DenseSystem<PADDED>; ContactMode::COUNT],
 }
 
 impl ChainPlant {
@@ -93,12 +98,22 @@ impl ChainPlant {
             start += len;
             rows
         });
+        let systems = ContactMode::ALL.map(|m| coupled_with(&plant.mech, m, &FILTERS));
+        let accel_column = coupled_accel_column_with(&plant.mech, &FILTERS);
+        let mut index: Vec<usize> = (0..MECH).collect();
+        for (b, r) in rows.iter().enumerate() {
+            index.extend((0..r.len).map(|i| LANES * (1 + b) + i));
+        }
+        let dense = systems
+            .each_ref()
+            .map(|s| DenseSystem::new(s, &accel_column, &index));
         ChainPlant {
-            systems: ContactMode::ALL.map(|m| coupled_with(&plant.mech, m, &FILTERS)),
+            systems,
             rows,
             step: plant.params.step,
-            accel_column: coupled_accel_column_with(&plant.mech, &FILTERS),
+            accel_column,
             wh: state_space(Weighting::Wh),
+            dense,
         }
     }
 
@@ -266,6 +281,34 @@ impl HandChain {
         mode: ContactMode,
         len: f64,
     ) {
+        self.push(plant, mech, hermite, accel, mode, len, false);
+    }
+
+    /// Records a piece of a located contact change (any length: stepped by its series).
+    pub fn record_exact(
+        &mut self,
+        plant: &Plant,
+        mech: &[f64],
+        hermite: &[f64; HERMITE],
+        accel: f64,
+        mode: ContactMode,
+        len: f64,
+    ) {
+        self.push(plant, mech, hermite, accel, mode, len, true);
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn push(
+        &mut self,
+        plant: &Plant,
+        mech: &[f64],
+        hermite: &[f64; HERMITE],
+        accel: f64,
+        mode: ContactMode,
+        len: f64,
+        exact: bool,
+    ) {
         if self.record.len() == RECORD {
             self.run(plant);
         }
@@ -276,6 +319,7 @@ impl HandChain {
             accel,
             mode,
             grid: false,
+            exact,
         });
         self.open = true;
     }
@@ -297,6 +341,7 @@ impl HandChain {
                     accel: 0.0,
                     mode: ContactMode::BOTH,
                     grid: true,
+                    exact: false,
                 });
             }
         }
@@ -331,12 +376,16 @@ impl HandChain {
                 } else {
                     (d.len / chain.step * TICKS + 0.5) as u64
                 };
-                let m = cache.get(&chain, d.mode, key);
                 x[..MECH].copy_from_slice(&d.mech);
-                m.apply_blocks(x, &d.hermite, next);
+                if d.exact {
+                    let road = contact_events::road_of(&d.hermite, d.len);
+                    **next = chain.dense[d.mode.index()].advance(x, &road, d.accel, d.len);
+                } else {
+                    cache.get(&chain, d.mode, key).apply_blocks(x, &d.hermite, next);
+                }
                 if d.accel != 0.0 || *accel_active {
                     let s = cache.accel(&chain, d.mode, key);
-                    if d.accel != 0.0 {
+                    if d.accel != 0.0 && !d.exact {
                         for (x, g) in next[LANES..].iter_mut().zip(&s.blocks[LANES..]) {
                             *x += g * d.accel;
                         }

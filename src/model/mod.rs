@@ -2,6 +2,7 @@
 //! road, the ISO 2631-1 and ISO 5349-1 evaluation and the daily exposure. Knows nothing of FMI.
 #![forbid(unsafe_code)]
 
+pub mod contact_events;
 pub mod continuous;
 pub mod discretize;
 pub mod dynamics;

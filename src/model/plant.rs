@@ -7,6 +7,8 @@ use super::dynamics::{
     coupled_accel_column, coupled_system, filter_weights, ContactMode, LinearSystem, Mechanics,
     RoadSample, Site, CHANNELS, CHANNEL_COUNT, FILTERS, FILTER_COUNT, MECH,
 };
+use super::contact_events::{DenseSystem, Locator};
+use super::layout::{block_start, PADDED};
 use super::params::Params;
 use super::vehicle_accel::WD_ORDER;
 use super::weighting::{state_space, StateSpace, Weighting};
@@ -44,6 +46,8 @@ pub struct Plant {
     pub accel_column: DVector<f64>,
     /// The Wd filter of the vehicle acceleration's own part of `a_x`.
     pub accel_filter: StateSpace,
+    /// Every mode's system, dense in the padded layout, for contact changes inside a piece.
+    pub events: Locator<PADDED>,
 }
 
 impl Plant {
@@ -63,7 +67,7 @@ impl Plant {
                 start += ss.a.nrows();
                 block
             })
-            .collect();
+            .collect::<Vec<_>>();
         let channel_weights = CHANNELS.map(|(site, axis)| {
             let point = match site {
                 Site::Feet => params.feet,
@@ -73,8 +77,17 @@ impl Plant {
         });
         let accel_filter = state_space(Weighting::Wd);
         assert_eq!(accel_filter.a.nrows(), WD_ORDER, "order of Wd");
+        let accel_column = coupled_accel_column(&mech);
+        let index = padded_index(&filters);
+        let events = Locator::new(
+            systems
+                .each_ref()
+                .map(|s| DenseSystem::new(s, &accel_column, &index)),
+            &mech,
+        );
         Plant {
-            accel_column: coupled_accel_column(&mech),
+            events,
+            accel_column,
             accel_filter,
             params: params.clone(),
             mech,
@@ -118,4 +131,13 @@ impl Plant {
         x.rows_mut(0, 3).copy_from(&q);
         Ok(x)
     }
+}
+
+/// Where each state of the coupled system sits in the padded layout.
+fn padded_index(filters: &[FilterBlock]) -> Vec<usize> {
+    let mut index: Vec<usize> = (0..MECH).collect();
+    for (b, f) in filters.iter().enumerate() {
+        index.extend((0..f.c.len()).map(|i| block_start(b) + i));
+    }
+    index
 }

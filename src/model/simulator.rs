@@ -4,6 +4,7 @@
 use std::cell::RefCell;
 use std::sync::Arc;
 
+use super::contact_events;
 use super::dynamics::{ContactMode, RoadSample, CHANNEL_COUNT, MECH};
 use super::hand_arm::HandChain;
 use super::layout::{pad, unpad, weighted_outputs, Padded, WeightedOutputs, HERMITE, PADDED};
@@ -80,6 +81,17 @@ pub struct Simulator {
     segment: Segment,
     road_now: RoadSample,
     accel: VehicleAccel,
+    /// Contact changes located inside pieces, when asked for ([`Simulator::log_contact_changes`]).
+    changes: Option<Vec<ContactChange>>,
+}
+
+/// A contact change located inside a piece: its time and the contact mode from then on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactChange {
+    /// Time [s].
+    pub time: f64,
+    /// Contact mode after the change.
+    pub mode: ContactMode,
 }
 
 impl Simulator {
@@ -114,6 +126,7 @@ impl Simulator {
             },
             road_now: RoadSample::default(),
             accel: VehicleAccel::new(inputs.speed_rate),
+            changes: None,
             plant,
         };
         sim.record.record(
@@ -154,6 +167,17 @@ impl Simulator {
     /// Current coupled state, in the plant's layout (see [`super::dynamics`]).
     pub fn state(&self) -> Vec<f64> {
         unpad(&self.plant, &self.x)
+    }
+
+    /// Starts keeping every contact change located inside a piece (for checks: the list grows
+    /// with the ride).
+    pub fn log_contact_changes(&mut self) {
+        self.changes.get_or_insert_with(Vec::new);
+    }
+
+    /// The contact changes logged so far.
+    pub fn contact_changes(&self) -> &[ContactChange] {
+        self.changes.as_deref().unwrap_or(&[])
     }
 
     /// Current mechanical state: positions, then velocities.
@@ -474,8 +498,11 @@ impl Simulator {
                     .add_to_mechanics(&self.plant, p.mode, p.len, &mut mech);
             }
             let end = self.plant.contact_mode(&mech, &p.road_b);
-            if p.depth < MAX_BISECTIONS && end != p.mode {
-                return self.bisect(p);
+            if end != p.mode {
+                if p.depth < MAX_BISECTIONS {
+                    return self.bisect(p);
+                }
+                return self.locate(p, &hermite);
             }
             step.apply(&self.x, &hermite, &mut self.next);
             self.accept(p, &hermite);
@@ -519,6 +546,62 @@ impl Simulator {
         if !self.accel.is_idle() {
             self.accel.advance_filter(&self.plant, p.mode, p.len);
         }
+    }
+
+    /// A cell of the last bisection in which the contact mode changed: the changes located on
+    /// the cell's own solution and the cell stepped through them (`contact_events`).
+    #[inline(never)]
+    fn locate(&mut self, p: Piece, hermite: &[f64; HERMITE]) -> ContactMode {
+        let plant = self.plant.clone();
+        let events = &plant.events;
+        let road = contact_events::road_of(hermite, p.len);
+        let accel = self.accel.now();
+        let mut mode = p.mode;
+        let mut at = 0.0;
+        let mut x = *self.x;
+        let cell_start = self.elapsed() - self.now.frac + p.a;
+        for _ in 0..contact_events::MAX_CHANGES {
+            let u = contact_events::shift(&road, at);
+            let Some(change) = events.first_change(&x, &u, accel, mode, p.len - at) else {
+                break;
+            };
+            let len = change.after;
+            let y = events.system(mode).advance(&x, &u, accel, len);
+            self.hands.get_mut().record_exact(
+                &plant,
+                &x[..],
+                &contact_events::hermite_of(&u, len),
+                accel,
+                mode,
+                len,
+            );
+            x = y;
+            at += len;
+            mode = change.mode;
+            if let Some(log) = &mut self.changes {
+                log.push(ContactChange {
+                    time: self.start_time + cell_start + at,
+                    mode,
+                });
+            }
+        }
+        let u = contact_events::shift(&road, at);
+        let len = p.len - at;
+        *self.next = events.system(mode).advance(&x, &u, accel, len);
+        self.hands.get_mut().record_exact(
+            &plant,
+            &x[..],
+            &contact_events::hermite_of(&u, len),
+            accel,
+            mode,
+            len,
+        );
+        std::mem::swap(&mut self.x, &mut self.next);
+        if !self.accel.is_idle() {
+            // The filter of the vehicle acceleration does not see the contact.
+            self.accel.advance_filter(&plant, p.mode, p.len);
+        }
+        self.plant.contact_mode(&self.x[..], &p.road_b)
     }
 
     /// The two halves of a piece in which the contact mode changed (rare: kept out of line).
