@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{600b69d0-c3da-ed2c-a3d6-7ab11c3b15da}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{abd420ab-a9d4-b509-658e-c9537288ddd8}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -253,43 +254,45 @@
     <Float64 name="feet.awx_int4" valueReference="641" description="Integral of feet.awx^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
     <Float64 name="seat.awz_int4" valueReference="642" description="Integral of seat.awz^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
     <Float64 name="seat.awx_int4" valueReference="643" description="Integral of seat.awx^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
-    <Float64 name="der(body.z)" valueReference="700" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="der(body.pitch)" valueReference="701" description="Time derivative of body.pitch" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="der(wheel_front.z)" valueReference="702" description="Time derivative of wheel_front.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="der(body.vz)" valueReference="703" description="Time derivative of body.vz" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
-    <Float64 name="der(body.pitch_rate)" valueReference="704" description="Time derivative of body.pitch_rate" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2"/>
-    <Float64 name="der(wheel_front.vz)" valueReference="705" description="Time derivative of wheel_front.vz" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
-    <Float64 name="der(filter.wk_heave[1])" valueReference="706" description="Time derivative of filter.wk_heave[1]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3"/>
-    <Float64 name="der(filter.wk_heave[2])" valueReference="707" description="Time derivative of filter.wk_heave[2]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3"/>
-    <Float64 name="der(filter.wk_heave[3])" valueReference="708" description="Time derivative of filter.wk_heave[3]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3"/>
-    <Float64 name="der(filter.wk_heave[4])" valueReference="709" description="Time derivative of filter.wk_heave[4]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3"/>
-    <Float64 name="der(filter.wk_heave[5])" valueReference="710" description="Time derivative of filter.wk_heave[5]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3"/>
-    <Float64 name="der(filter.wk_heave[6])" valueReference="711" description="Time derivative of filter.wk_heave[6]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3"/>
-    <Float64 name="der(filter.wk_heave[7])" valueReference="712" description="Time derivative of filter.wk_heave[7]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3"/>
-    <Float64 name="der(filter.wk_heave[8])" valueReference="713" description="Time derivative of filter.wk_heave[8]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3"/>
-    <Float64 name="der(filter.wk_pitch[1])" valueReference="714" description="Time derivative of filter.wk_pitch[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wk_pitch[2])" valueReference="715" description="Time derivative of filter.wk_pitch[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wk_pitch[3])" valueReference="716" description="Time derivative of filter.wk_pitch[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wk_pitch[4])" valueReference="717" description="Time derivative of filter.wk_pitch[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wk_pitch[5])" valueReference="718" description="Time derivative of filter.wk_pitch[5]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wk_pitch[6])" valueReference="719" description="Time derivative of filter.wk_pitch[6]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wk_pitch[7])" valueReference="720" description="Time derivative of filter.wk_pitch[7]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wk_pitch[8])" valueReference="721" description="Time derivative of filter.wk_pitch[8]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wd_pitch[1])" valueReference="722" description="Time derivative of filter.wd_pitch[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wd_pitch[2])" valueReference="723" description="Time derivative of filter.wd_pitch[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wd_pitch[3])" valueReference="724" description="Time derivative of filter.wd_pitch[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wd_pitch[4])" valueReference="725" description="Time derivative of filter.wd_pitch[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wd_pitch[5])" valueReference="726" description="Time derivative of filter.wd_pitch[5]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(filter.wd_pitch[6])" valueReference="727" description="Time derivative of filter.wd_pitch[6]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3"/>
-    <Float64 name="der(feet.awz_int2)" valueReference="728" description="Time derivative of feet.awz_int2" causality="local" variability="continuous" initial="calculated" declaredType="m2/s4"/>
-    <Float64 name="der(feet.awx_int2)" valueReference="729" description="Time derivative of feet.awx_int2" causality="local" variability="continuous" initial="calculated" declaredType="m2/s4"/>
-    <Float64 name="der(seat.awz_int2)" valueReference="730" description="Time derivative of seat.awz_int2" causality="local" variability="continuous" initial="calculated" declaredType="m2/s4"/>
-    <Float64 name="der(seat.awx_int2)" valueReference="731" description="Time derivative of seat.awx_int2" causality="local" variability="continuous" initial="calculated" declaredType="m2/s4"/>
-    <Float64 name="der(feet.awz_int4)" valueReference="732" description="Time derivative of feet.awz_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8"/>
-    <Float64 name="der(feet.awx_int4)" valueReference="733" description="Time derivative of feet.awx_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8"/>
-    <Float64 name="der(seat.awz_int4)" valueReference="734" description="Time derivative of seat.awz_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8"/>
-    <Float64 name="der(seat.awx_int4)" valueReference="735" description="Time derivative of seat.awx_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8"/>
-    <Float64 name="der(distance)" valueReference="736" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="tire.front_indicator" valueReference="650" description="Event indicator of the front tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="tire.rear_indicator" valueReference="651" description="Event indicator of the rear tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="der(body.z)" valueReference="700" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="560"/>
+    <Float64 name="der(body.pitch)" valueReference="701" description="Time derivative of body.pitch" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="561"/>
+    <Float64 name="der(wheel_front.z)" valueReference="702" description="Time derivative of wheel_front.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="564"/>
+    <Float64 name="der(body.vz)" valueReference="703" description="Time derivative of body.vz" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="562"/>
+    <Float64 name="der(body.pitch_rate)" valueReference="704" description="Time derivative of body.pitch_rate" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="563"/>
+    <Float64 name="der(wheel_front.vz)" valueReference="705" description="Time derivative of wheel_front.vz" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="565"/>
+    <Float64 name="der(filter.wk_heave[1])" valueReference="706" description="Time derivative of filter.wk_heave[1]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="600"/>
+    <Float64 name="der(filter.wk_heave[2])" valueReference="707" description="Time derivative of filter.wk_heave[2]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="601"/>
+    <Float64 name="der(filter.wk_heave[3])" valueReference="708" description="Time derivative of filter.wk_heave[3]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="602"/>
+    <Float64 name="der(filter.wk_heave[4])" valueReference="709" description="Time derivative of filter.wk_heave[4]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="603"/>
+    <Float64 name="der(filter.wk_heave[5])" valueReference="710" description="Time derivative of filter.wk_heave[5]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="604"/>
+    <Float64 name="der(filter.wk_heave[6])" valueReference="711" description="Time derivative of filter.wk_heave[6]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="605"/>
+    <Float64 name="der(filter.wk_heave[7])" valueReference="712" description="Time derivative of filter.wk_heave[7]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="606"/>
+    <Float64 name="der(filter.wk_heave[8])" valueReference="713" description="Time derivative of filter.wk_heave[8]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="607"/>
+    <Float64 name="der(filter.wk_pitch[1])" valueReference="714" description="Time derivative of filter.wk_pitch[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="610"/>
+    <Float64 name="der(filter.wk_pitch[2])" valueReference="715" description="Time derivative of filter.wk_pitch[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="611"/>
+    <Float64 name="der(filter.wk_pitch[3])" valueReference="716" description="Time derivative of filter.wk_pitch[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="612"/>
+    <Float64 name="der(filter.wk_pitch[4])" valueReference="717" description="Time derivative of filter.wk_pitch[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="613"/>
+    <Float64 name="der(filter.wk_pitch[5])" valueReference="718" description="Time derivative of filter.wk_pitch[5]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="614"/>
+    <Float64 name="der(filter.wk_pitch[6])" valueReference="719" description="Time derivative of filter.wk_pitch[6]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="615"/>
+    <Float64 name="der(filter.wk_pitch[7])" valueReference="720" description="Time derivative of filter.wk_pitch[7]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="616"/>
+    <Float64 name="der(filter.wk_pitch[8])" valueReference="721" description="Time derivative of filter.wk_pitch[8]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="617"/>
+    <Float64 name="der(filter.wd_pitch[1])" valueReference="722" description="Time derivative of filter.wd_pitch[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="620"/>
+    <Float64 name="der(filter.wd_pitch[2])" valueReference="723" description="Time derivative of filter.wd_pitch[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="621"/>
+    <Float64 name="der(filter.wd_pitch[3])" valueReference="724" description="Time derivative of filter.wd_pitch[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="622"/>
+    <Float64 name="der(filter.wd_pitch[4])" valueReference="725" description="Time derivative of filter.wd_pitch[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="623"/>
+    <Float64 name="der(filter.wd_pitch[5])" valueReference="726" description="Time derivative of filter.wd_pitch[5]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="624"/>
+    <Float64 name="der(filter.wd_pitch[6])" valueReference="727" description="Time derivative of filter.wd_pitch[6]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s3" derivative="625"/>
+    <Float64 name="der(feet.awz_int2)" valueReference="728" description="Time derivative of feet.awz_int2" causality="local" variability="continuous" initial="calculated" declaredType="m2/s4" derivative="630"/>
+    <Float64 name="der(feet.awx_int2)" valueReference="729" description="Time derivative of feet.awx_int2" causality="local" variability="continuous" initial="calculated" declaredType="m2/s4" derivative="631"/>
+    <Float64 name="der(seat.awz_int2)" valueReference="730" description="Time derivative of seat.awz_int2" causality="local" variability="continuous" initial="calculated" declaredType="m2/s4" derivative="632"/>
+    <Float64 name="der(seat.awx_int2)" valueReference="731" description="Time derivative of seat.awx_int2" causality="local" variability="continuous" initial="calculated" declaredType="m2/s4" derivative="633"/>
+    <Float64 name="der(feet.awz_int4)" valueReference="732" description="Time derivative of feet.awz_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8" derivative="640"/>
+    <Float64 name="der(feet.awx_int4)" valueReference="733" description="Time derivative of feet.awx_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8" derivative="641"/>
+    <Float64 name="der(seat.awz_int4)" valueReference="734" description="Time derivative of seat.awz_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8" derivative="642"/>
+    <Float64 name="der(seat.awx_int4)" valueReference="735" description="Time derivative of seat.awx_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8" derivative="643"/>
+    <Float64 name="der(distance)" valueReference="736" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="572"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="500" dependencies="2 560 561 564 562 563 565 572"/>
@@ -356,6 +359,43 @@
     <Output valueReference="596" dependencies=""/>
     <Output valueReference="597" dependencies=""/>
     <Output valueReference="598" dependencies=""/>
+    <ContinuousStateDerivative valueReference="700"/>
+    <ContinuousStateDerivative valueReference="701"/>
+    <ContinuousStateDerivative valueReference="702"/>
+    <ContinuousStateDerivative valueReference="703"/>
+    <ContinuousStateDerivative valueReference="704"/>
+    <ContinuousStateDerivative valueReference="705"/>
+    <ContinuousStateDerivative valueReference="706"/>
+    <ContinuousStateDerivative valueReference="707"/>
+    <ContinuousStateDerivative valueReference="708"/>
+    <ContinuousStateDerivative valueReference="709"/>
+    <ContinuousStateDerivative valueReference="710"/>
+    <ContinuousStateDerivative valueReference="711"/>
+    <ContinuousStateDerivative valueReference="712"/>
+    <ContinuousStateDerivative valueReference="713"/>
+    <ContinuousStateDerivative valueReference="714"/>
+    <ContinuousStateDerivative valueReference="715"/>
+    <ContinuousStateDerivative valueReference="716"/>
+    <ContinuousStateDerivative valueReference="717"/>
+    <ContinuousStateDerivative valueReference="718"/>
+    <ContinuousStateDerivative valueReference="719"/>
+    <ContinuousStateDerivative valueReference="720"/>
+    <ContinuousStateDerivative valueReference="721"/>
+    <ContinuousStateDerivative valueReference="722"/>
+    <ContinuousStateDerivative valueReference="723"/>
+    <ContinuousStateDerivative valueReference="724"/>
+    <ContinuousStateDerivative valueReference="725"/>
+    <ContinuousStateDerivative valueReference="726"/>
+    <ContinuousStateDerivative valueReference="727"/>
+    <ContinuousStateDerivative valueReference="728"/>
+    <ContinuousStateDerivative valueReference="729"/>
+    <ContinuousStateDerivative valueReference="730"/>
+    <ContinuousStateDerivative valueReference="731"/>
+    <ContinuousStateDerivative valueReference="732"/>
+    <ContinuousStateDerivative valueReference="733"/>
+    <ContinuousStateDerivative valueReference="734"/>
+    <ContinuousStateDerivative valueReference="735"/>
+    <ContinuousStateDerivative valueReference="736"/>
     <InitialUnknown valueReference="300"/>
     <InitialUnknown valueReference="301"/>
     <InitialUnknown valueReference="500"/>
@@ -422,5 +462,74 @@
     <InitialUnknown valueReference="596"/>
     <InitialUnknown valueReference="597"/>
     <InitialUnknown valueReference="598"/>
+    <InitialUnknown valueReference="600"/>
+    <InitialUnknown valueReference="601"/>
+    <InitialUnknown valueReference="602"/>
+    <InitialUnknown valueReference="603"/>
+    <InitialUnknown valueReference="604"/>
+    <InitialUnknown valueReference="605"/>
+    <InitialUnknown valueReference="606"/>
+    <InitialUnknown valueReference="607"/>
+    <InitialUnknown valueReference="610"/>
+    <InitialUnknown valueReference="611"/>
+    <InitialUnknown valueReference="612"/>
+    <InitialUnknown valueReference="613"/>
+    <InitialUnknown valueReference="614"/>
+    <InitialUnknown valueReference="615"/>
+    <InitialUnknown valueReference="616"/>
+    <InitialUnknown valueReference="617"/>
+    <InitialUnknown valueReference="620"/>
+    <InitialUnknown valueReference="621"/>
+    <InitialUnknown valueReference="622"/>
+    <InitialUnknown valueReference="623"/>
+    <InitialUnknown valueReference="624"/>
+    <InitialUnknown valueReference="625"/>
+    <InitialUnknown valueReference="630"/>
+    <InitialUnknown valueReference="631"/>
+    <InitialUnknown valueReference="632"/>
+    <InitialUnknown valueReference="633"/>
+    <InitialUnknown valueReference="640"/>
+    <InitialUnknown valueReference="641"/>
+    <InitialUnknown valueReference="642"/>
+    <InitialUnknown valueReference="643"/>
+    <InitialUnknown valueReference="700"/>
+    <InitialUnknown valueReference="701"/>
+    <InitialUnknown valueReference="702"/>
+    <InitialUnknown valueReference="703"/>
+    <InitialUnknown valueReference="704"/>
+    <InitialUnknown valueReference="705"/>
+    <InitialUnknown valueReference="706"/>
+    <InitialUnknown valueReference="707"/>
+    <InitialUnknown valueReference="708"/>
+    <InitialUnknown valueReference="709"/>
+    <InitialUnknown valueReference="710"/>
+    <InitialUnknown valueReference="711"/>
+    <InitialUnknown valueReference="712"/>
+    <InitialUnknown valueReference="713"/>
+    <InitialUnknown valueReference="714"/>
+    <InitialUnknown valueReference="715"/>
+    <InitialUnknown valueReference="716"/>
+    <InitialUnknown valueReference="717"/>
+    <InitialUnknown valueReference="718"/>
+    <InitialUnknown valueReference="719"/>
+    <InitialUnknown valueReference="720"/>
+    <InitialUnknown valueReference="721"/>
+    <InitialUnknown valueReference="722"/>
+    <InitialUnknown valueReference="723"/>
+    <InitialUnknown valueReference="724"/>
+    <InitialUnknown valueReference="725"/>
+    <InitialUnknown valueReference="726"/>
+    <InitialUnknown valueReference="727"/>
+    <InitialUnknown valueReference="728"/>
+    <InitialUnknown valueReference="729"/>
+    <InitialUnknown valueReference="730"/>
+    <InitialUnknown valueReference="731"/>
+    <InitialUnknown valueReference="732"/>
+    <InitialUnknown valueReference="733"/>
+    <InitialUnknown valueReference="734"/>
+    <InitialUnknown valueReference="735"/>
+    <InitialUnknown valueReference="736"/>
+    <EventIndicator valueReference="650"/>
+    <EventIndicator valueReference="651"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{d1d9ad6a-631b-2854-ffb9-0400f9516ef5}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{326174bd-8c4d-d525-bc12-d6d7a91d45eb}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -495,6 +495,12 @@
     <ScalarVariable name="seat.awx_int4" valueReference="643" description="Integral of seat.awx^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s7"/>
     </ScalarVariable>
+    <ScalarVariable name="tire.front_indicator" valueReference="650" description="Event indicator of the front tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear_indicator" valueReference="651" description="Event indicator of the rear tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <ScalarVariable name="der(body.z)" valueReference="700" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="79"/>
     </ScalarVariable>
@@ -675,8 +681,6 @@
       <Unknown index="108" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
       <Unknown index="141"/>
       <Unknown index="142"/>
       <Unknown index="143"/>
@@ -712,6 +716,8 @@
       <Unknown index="173"/>
       <Unknown index="174"/>
       <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="43"/>
@@ -810,8 +816,6 @@
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
       <Unknown index="141"/>
       <Unknown index="142"/>
       <Unknown index="143"/>
@@ -847,6 +851,8 @@
       <Unknown index="173"/>
       <Unknown index="174"/>
       <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

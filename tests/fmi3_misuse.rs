@@ -1,7 +1,7 @@
-//! Misuse of the FMI 3.0 C API: every function in every state, every function with bad
-//! instance pointers, and bad arguments. Each case runs in a process of its own (this test
-//! binary re-executed with the case's name), so a crash or a hang fails that case instead of
-//! ending the run.
+//! Misuse of the FMI 3.0 C API: every function in every state of a Co-Simulation and of a
+//! Model Exchange instance, every function with bad instance pointers, and bad arguments.
+//! Each case runs in a process of its own (this test binary re-executed with the case's
+//! name), so a crash or a hang fails that case instead of ending the run.
 
 #[path = "fmi3/misuse_arguments.rs"]
 mod arguments;
@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 
 use escooter::fmi2::instance::Instance;
 use escooter::fmi3::ffi::*;
-use escooter::fmi3::state_machine::{allowed, Call, State};
+use escooter::fmi3::state_machine::{allowed_in, Call, Interface, State};
 use fmi3_common::*;
 use functions::{error, Ctx, Expect, Function, FUNCTIONS};
 
@@ -24,7 +24,7 @@ const DONE_MARK: &str = "misuse case passed:";
 /// Far above any case (tens of milliseconds): only a hang gets near it.
 const TIMEOUT: Duration = Duration::from_secs(60);
 
-/// The states an FMI 3.0 instance of this FMU can be in.
+/// The states an FMI 3.0 Co-Simulation instance of this FMU can be in.
 const STATES: [State; 5] = [
     State::Instantiated,
     State::InitializationMode,
@@ -32,6 +32,23 @@ const STATES: [State; 5] = [
     State::Terminated,
     State::Error,
 ];
+
+/// The states an FMI 3.0 Model Exchange instance of this FMU can be in.
+const ME_STATES: [State; 6] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::EventMode,
+    State::ContinuousTimeMode,
+    State::Terminated,
+    State::Error,
+];
+
+fn states_of(interface: Interface) -> &'static [State] {
+    match interface {
+        Interface::CoSimulation => &STATES,
+        Interface::ModelExchange => &ME_STATES,
+    }
+}
 
 /// Every function of fmi3Functions.h (FMI 3.0.1), in its order.
 const STANDARD: &[&str] = &[
@@ -112,15 +129,28 @@ const STANDARD: &[&str] = &[
     "fmi3ActivateModelPartition",
 ];
 
+const TYPES: [&str; 13] = [
+    "Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
+    "Boolean", "String", "Binary",
+];
+
+/// The FMU-state functions (FMI 3.0 §2.2.7), which need canGetAndSetFMUState.
+const FMU_STATE: [&str; 6] = [
+    "fmi3GetFMUState",
+    "fmi3SetFMUState",
+    "fmi3FreeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SerializeFMUState",
+    "fmi3DeserializeFMUState",
+];
+
 /// Where the FMI 3.0 standard allows a function for a Co-Simulation instance without event
 /// mode, clocks or configuration (§4.2's state table restricted to the states entered here);
-/// None for a capability the FMU refuses everywhere.
-fn standard_allows(name: &str, state: State) -> Option<bool> {
+/// None for a capability the FMU refuses everywhere. Functions of Model Exchange alone, and
+/// those for capabilities the CoSimulation element declares false but Model Exchange has
+/// (event mode, partial derivatives), are legal nowhere.
+fn cs_standard_allows(name: &str, state: State) -> Option<bool> {
     use State::*;
-    const TYPES: [&str; 13] = [
-        "Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64",
-        "UInt64", "Boolean", "String", "Binary",
-    ];
     let typed = |prefix: &str| {
         name.strip_prefix(prefix)
             .is_some_and(|t| TYPES.contains(&t))
@@ -135,12 +165,14 @@ fn standard_allows(name: &str, state: State) -> Option<bool> {
         "fmi3Terminate" | "fmi3DoStep" => &[StepComplete],
         // Only from Event Mode and configuration modes, never entered.
         "fmi3EnterStepMode" | "fmi3ExitConfigurationMode" => &[],
-        "fmi3GetFMUState"
-        | "fmi3SetFMUState"
-        | "fmi3FreeFMUState"
-        | "fmi3SerializedFMUStateSize"
-        | "fmi3SerializeFMUState"
-        | "fmi3DeserializeFMUState" => {
+        // hasEventMode = false and providesDirectionalDerivatives/providesAdjointDerivatives
+        // = false in the CoSimulation element.
+        "fmi3EnterEventMode"
+        | "fmi3UpdateDiscreteStates"
+        | "fmi3GetDirectionalDerivative"
+        | "fmi3GetAdjointDerivative" => &[],
+        _ if model_exchange_only(name) => &[],
+        _ if FMU_STATE.contains(&name) => {
             &[Instantiated, InitializationMode, StepComplete, Terminated]
         }
         _ if getter => &[InitializationMode, StepComplete, Terminated],
@@ -150,9 +182,96 @@ fn standard_allows(name: &str, state: State) -> Option<bool> {
     Some(states.contains(&state))
 }
 
+/// The functions of §3.2 that "can only be called in Model Exchange".
+fn model_exchange_only(name: &str) -> bool {
+    matches!(
+        name,
+        "fmi3EnterContinuousTimeMode"
+            | "fmi3CompletedIntegratorStep"
+            | "fmi3SetTime"
+            | "fmi3SetContinuousStates"
+            | "fmi3GetContinuousStateDerivatives"
+            | "fmi3GetEventIndicators"
+            | "fmi3GetContinuousStates"
+            | "fmi3GetNominalsOfContinuousStates"
+            | "fmi3GetNumberOfEventIndicators"
+            | "fmi3GetNumberOfContinuousStates"
+    )
+}
+
+/// Where the FMI 3.0 standard allows a function for a Model Exchange instance without clocks
+/// or configuration: the "Allowed Function Calls" of the states Instantiated (§2.3.3),
+/// Initialization Mode (§2.3.4), the super state Initialized, Event Mode (§2.3.5),
+/// Continuous-Time Mode (§3.2.1) and Terminated (§2.3.9), and of the super state FMU State
+/// Setable for the functions allowed everywhere; None for a capability the FMU refuses
+/// everywhere.
+fn me_standard_allows(name: &str, state: State) -> Option<bool> {
+    use State::*;
+    let typed = |prefix: &str| {
+        name.strip_prefix(prefix)
+            .is_some_and(|t| TYPES.contains(&t))
+    };
+    let (getter, setter) = (typed("fmi3Get"), typed("fmi3Set"));
+    let evaluated: &[State] = &[
+        InitializationMode,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+    ];
+    let states: &[State] = match name {
+        "fmi3SetDebugLogging" | "fmi3Reset" | "fmi3FreeInstance" => &[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+        ],
+        "fmi3EnterInitializationMode" => &[Instantiated],
+        "fmi3ExitInitializationMode" => &[InitializationMode],
+        "fmi3Terminate" => &[EventMode, ContinuousTimeMode],
+        "fmi3EnterEventMode"
+        | "fmi3CompletedIntegratorStep"
+        | "fmi3SetTime"
+        | "fmi3SetContinuousStates" => &[ContinuousTimeMode],
+        "fmi3UpdateDiscreteStates" | "fmi3EnterContinuousTimeMode" => &[EventMode],
+        "fmi3GetContinuousStateDerivatives"
+        | "fmi3GetContinuousStates"
+        | "fmi3GetEventIndicators"
+        | "fmi3GetNominalsOfContinuousStates"
+        | "fmi3GetDirectionalDerivative"
+        | "fmi3GetAdjointDerivative" => evaluated,
+        "fmi3GetNumberOfContinuousStates" | "fmi3GetNumberOfEventIndicators" => {
+            &[Instantiated, EventMode]
+        }
+        // Co-Simulation's.
+        "fmi3DoStep" | "fmi3EnterStepMode" => &[],
+        "fmi3ExitConfigurationMode" => &[],
+        // canGetAndSetFMUState = false in the ModelExchange element.
+        _ if FMU_STATE.contains(&name) => &[],
+        _ if getter => evaluated,
+        // Continuous-Time Mode: continuous inputs only, which are Float variables.
+        "fmi3SetFloat64" | "fmi3SetFloat32" => &[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+        ],
+        _ if setter => &[Instantiated, InitializationMode, EventMode],
+        _ => return None,
+    };
+    Some(states.contains(&state))
+}
+
+fn standard_allows(interface: Interface, name: &str, state: State) -> Option<bool> {
+    match interface {
+        Interface::CoSimulation => cs_standard_allows(name, state),
+        Interface::ModelExchange => me_standard_allows(name, state),
+    }
+}
+
 /// The FMU's own documented deviation: after an internal fault only logging, reset and free.
-fn fmu_allows(f: &Function, state: State) -> bool {
-    if standard_allows(f.name, state).is_none() {
+fn fmu_allows(f: &Function, interface: Interface, state: State) -> bool {
+    if standard_allows(interface, f.name, state).is_none() {
         // Refused everywhere, with the reason rather than the state.
         return true;
     }
@@ -162,7 +281,7 @@ fn fmu_allows(f: &Function, state: State) -> bool {
             "fmi3SetDebugLogging" | "fmi3Reset" | "fmi3FreeInstance"
         );
     }
-    standard_allows(f.name, state) == Some(true)
+    standard_allows(interface, f.name, state) == Some(true)
 }
 
 /// The child side: runs the one case named in the environment; does nothing in a normal run.
@@ -203,7 +322,13 @@ fn all() -> Vec<Case> {
         for state in STATES {
             cases.push(Case {
                 name: format!("state/{}/{state:?}", f.name),
-                run: Box::new(move || in_state(f, state)),
+                run: Box::new(move || in_state(f, Interface::CoSimulation, state)),
+            });
+        }
+        for state in ME_STATES {
+            cases.push(Case {
+                name: format!("me-state/{}/{state:?}", f.name),
+                run: Box::new(move || in_state(f, Interface::ModelExchange, state)),
             });
         }
         if f.call.is_some() {
@@ -221,7 +346,7 @@ fn all() -> Vec<Case> {
             name: format!("argument/{}/{}", a.function, a.what),
             run: Box::new(move || {
                 let a = &arguments::cases()[k];
-                let slave = Slave3::in_state(a.state);
+                let slave = Slave3::in_state_of(a.interface, a.state);
                 let mut ctx = Ctx::new();
                 let before = slave.messages().len();
                 let got = (a.call)(&mut ctx, &slave);
@@ -233,18 +358,18 @@ fn all() -> Vec<Case> {
     cases
 }
 
-fn expected(f: &Function, state: State) -> Expect {
-    if f.call.is_none() || fmu_allows(f, state) {
+fn expected(f: &Function, interface: Interface, state: State) -> Expect {
+    if f.call.is_none() || fmu_allows(f, interface, state) {
         (f.legal)(state)
     } else {
         error("illegal call in state")
     }
 }
 
-fn in_state(f: &'static Function, state: State) {
-    let slave = Slave3::in_state(state);
+fn in_state(f: &'static Function, interface: Interface, state: State) {
+    let slave = Slave3::in_state_of(interface, state);
     let mut ctx = Ctx::new();
-    let want = expected(f, state);
+    let want = expected(f, interface, state);
     let before = slave.messages().len();
     let got = (f.exemplar)(&mut ctx, slave.c);
     let messages = slave.messages();
@@ -316,13 +441,24 @@ fn judge(new: &[Message], function: &str, got: Option<fmi3Status>, want: Expect)
     }
 }
 
-/// The instance still answers: it can be reset, initialised and stepped.
+/// The instance still answers: it can be reset, initialised and stepped (or integrated).
 fn still_usable(s: &Slave3) {
     assert_eq!(unsafe { fmi3Reset(s.c) }, fmi3OK, "reset after misuse");
     assert_eq!(s.state(), State::Instantiated);
     assert_eq!(s.set_f64("road.length", 10.0), fmi3OK);
     s.init(0.0, None);
-    s.step(0.0, 0.01);
+    match s.interface() {
+        Interface::CoSimulation => s.step(0.0, 0.01),
+        Interface::ModelExchange => {
+            s.update_discrete_states();
+            assert_eq!(unsafe { fmi3EnterContinuousTimeMode(s.c) }, fmi3OK);
+            assert_eq!(unsafe { fmi3SetTime(s.c, 0.01) }, fmi3OK);
+            let mut dx = [f64::NAN; 37];
+            let status = unsafe { fmi3GetContinuousStateDerivatives(s.c, dx.as_mut_ptr(), 37) };
+            assert_eq!(status, fmi3OK, "{}", s.last_message());
+            assert!(dx.iter().all(|d| d.is_finite()));
+        }
+    }
 }
 
 fn spawn(name: &str) -> Child {
@@ -395,7 +531,7 @@ fn every_misuse_case_in_its_own_process() {
 }
 
 /// Every function of the standard is exported once, and the FMU's state table agrees with
-/// the standard's, function by function and state by state.
+/// the standard's, function by function, state by state and interface by interface.
 #[test]
 fn state_table_agrees_with_the_standard() {
     let listed: Vec<_> = FUNCTIONS.iter().map(|f| f.name).collect();
@@ -405,16 +541,18 @@ fn state_table_agrees_with_the_standard() {
     );
     for f in FUNCTIONS {
         let Some(call) = f.call else { continue };
-        for state in STATES {
-            match standard_allows(f.name, state) {
-                Some(_) => assert_eq!(
-                    allowed(call, state),
-                    fmu_allows(f, state),
-                    "{} in {state:?}: state_machine.rs vs the standard",
-                    f.name
-                ),
-                // A refused capability is refused in every state, with its reason.
-                None => assert_eq!(call, Call::Unsupported, "{}", f.name),
+        for interface in [Interface::CoSimulation, Interface::ModelExchange] {
+            for &state in states_of(interface) {
+                match standard_allows(interface, f.name, state) {
+                    Some(_) => assert_eq!(
+                        allowed_in(call, interface, state),
+                        fmu_allows(f, interface, state),
+                        "{} in {state:?} ({interface:?}): state_machine.rs vs the standard",
+                        f.name
+                    ),
+                    // A refused capability is refused in every state, with its reason.
+                    None => assert_eq!(call, Call::Unsupported, "{}", f.name),
+                }
             }
         }
     }

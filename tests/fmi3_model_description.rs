@@ -1,7 +1,8 @@
 //! The FMI 3.0 modelDescription.xml: its checked-in copy equals the generated one, and it
 //! declares the FMI 2.0 description's variables (names, value references, causality,
 //! variability, units, ranges, starts) with FMI 3.0 types, the two integer choices as
-//! enumerations whose items the model accepts, and the FMI 2.0 description's dependencies.
+//! enumerations whose items the model accepts, the FMI 2.0 description's dependencies, and
+//! both interfaces with Model Exchange's states, derivatives and event indicators.
 
 use std::collections::BTreeMap;
 
@@ -128,10 +129,85 @@ fn header_and_capabilities() {
     ] {
         assert_eq!(cs[flag], value, "{flag}");
     }
-    assert!(
-        !all.iter().any(|e| e.0 == "ModelExchange"),
-        "Co-Simulation only"
+    let names: Vec<&str> = all.iter().map(|e| e.0.as_str()).collect();
+    let (me_at, cs_at) = (
+        names.iter().position(|n| *n == "ModelExchange"),
+        names.iter().position(|n| *n == "CoSimulation"),
     );
+    assert!(
+        me_at.expect("ModelExchange") < cs_at.unwrap(),
+        "the schema's order"
+    );
+    let me = &all[me_at.unwrap()].2;
+    assert_eq!(me["modelIdentifier"], "escooter");
+    for (flag, value) in [
+        // As FMI 2.0's Model Exchange: no FMU states, directional derivatives, completed
+        // steps needed (MTVV is sampled there).
+        ("canGetAndSetFMUState", "false"),
+        ("canSerializeFMUState", "false"),
+        ("providesDirectionalDerivatives", "true"),
+        ("providesAdjointDerivatives", "true"),
+        ("needsCompletedIntegratorStep", "true"),
+        ("providesEvaluateDiscreteStates", "false"),
+        ("providesPerElementDependencies", "false"),
+    ] {
+        assert_eq!(me[flag], value, "{flag}");
+    }
+}
+
+/// Model Exchange over FMI 2.0's states, derivatives and event indicators: each derivative
+/// names its state by value reference, ContinuousStateDerivative lists them in FMI 2.0's
+/// Derivatives order, and the EventIndicator elements name the indicator variables.
+#[test]
+fn model_exchange_states_and_event_indicators() {
+    let (v2, v3) = (fmi2_variables(), fmi3_variables());
+    let vr_of = |index: &str| v2[index.parse::<usize>().unwrap() - 1].1["valueReference"].clone();
+    let by_vr = |vr: &str| v3.iter().find(|v| v.1["valueReference"] == vr).unwrap();
+    let mut derivatives = 0;
+    for (_, a2) in &v2 {
+        let Some(index) = a2.get("derivative") else {
+            continue;
+        };
+        let (_, a3) = by_vr(&a2["valueReference"]);
+        assert_eq!(a3["derivative"], vr_of(index), "{}", a2["name"]);
+        derivatives += 1;
+    }
+    assert_eq!(derivatives, 37);
+    assert_eq!(
+        v3.iter().filter(|v| v.1.contains_key("derivative")).count(),
+        37
+    );
+    let (xml2, xml3) = (fmi2_description(), model_description());
+    let listed2: Vec<String> = elements(&xml2)
+        .into_iter()
+        .filter(|(name, parent, _)| name == "Unknown" && parent == "Derivatives")
+        .map(|(_, _, a)| vr_of(&a["index"]))
+        .collect();
+    let listed3: Vec<String> = elements(&xml3)
+        .into_iter()
+        .filter(|(name, _, _)| name == "ContinuousStateDerivative")
+        .map(|(_, _, a)| a["valueReference"].clone())
+        .collect();
+    assert_eq!(listed3, listed2);
+    let indicators: Vec<String> = elements(&xml3)
+        .into_iter()
+        .filter(|(name, _, _)| name == "EventIndicator")
+        .map(|(_, _, a)| by_vr(&a["valueReference"]).1["name"].clone())
+        .collect();
+    assert_eq!(indicators, ["tire.front_indicator", "tire.rear_indicator"]);
+    let root2 = &elements(&xml2)[0].2;
+    assert_eq!(
+        root2["numberOfEventIndicators"],
+        indicators.len().to_string()
+    );
+    for name in &indicators {
+        let (kind, a) = v3.iter().find(|v| &v.1["name"] == name).unwrap();
+        assert_eq!(kind, "Float64");
+        assert_eq!(
+            (a["causality"].as_str(), a["variability"].as_str()),
+            ("local", "continuous")
+        );
+    }
 }
 
 #[test]
@@ -255,13 +331,9 @@ fn model_structure_is_fmi2s_by_value_reference() {
     let outputs2 = structure(&xml2, "Outputs", true);
     assert!(!outputs2.is_empty());
     assert_eq!(outputs2, structure(&xml3, "Output", false));
-    // FMI 2.0's list also has Model Exchange's states and derivatives, which the FMI 3.0
-    // Co-Simulation archive does not declare: compare the outputs' entries.
-    // (the continuous states from value reference 600 on, their derivatives from 700 on).
-    let initial2: Vec<_> = structure(&xml2, "InitialUnknowns", true)
-        .into_iter()
-        .filter(|(vr, _)| vr.parse::<u32>().unwrap() < 600)
-        .collect();
-    assert!(initial2.len() > outputs2.len());
+    // Both lists have the outputs, the calculated parameters and Model Exchange's states and
+    // derivatives.
+    let initial2 = structure(&xml2, "InitialUnknowns", true);
+    assert!(initial2.len() > outputs2.len() + 2 * 37 - 10);
     assert_eq!(initial2, structure(&xml3, "InitialUnknown", false));
 }

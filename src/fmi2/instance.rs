@@ -11,10 +11,10 @@ use super::variables::{
     default_inputs, find, Access, Kind, Value, ROAD_HEIGHT_VR, SPEED_VR, STATE_VRS,
 };
 use crate::model::continuous::{
-    nominals, ContinuousRide, Drive, Known, Rhs, StateVector, DISTANCE, EVENT_INDICATORS, INT2,
-    INT4, PLANT_STATES, STATES,
+    indicators, nominals, ContinuousRide, Drive, Known, Rhs, StateVector, DISTANCE,
+    EVENT_INDICATORS, INT2, INT4, PLANT_STATES, STATES,
 };
-use crate::model::dynamics::CHANNEL_COUNT;
+use crate::model::dynamics::{CHANNEL_COUNT, MECH};
 use crate::model::outputs::{Part, RideState};
 use crate::model::{Inputs, Outputs, Params, Simulator};
 
@@ -178,6 +178,18 @@ impl Scooter {
         Ok((x, dx))
     }
 
+    /// The event indicators now: the Model Exchange ride's, or those of the Co-Simulation
+    /// ride's state.
+    fn event_indicators(&mut self) -> Result<[f64; EVENT_INDICATORS], Failure> {
+        if self.interface == Interface::ModelExchange {
+            return Ok(self.ride()?.event_indicators());
+        }
+        let sim = self.simulator()?;
+        let mut x = [0.0; STATES];
+        x[..MECH].copy_from_slice(sim.mechanics());
+        Ok(indicators(sim.plant(), &x, &sim.road_now()))
+    }
+
     /// Reads one variable.
     pub fn get(&mut self, kind: Kind, vr: u32) -> Result<Value, Failure> {
         let var = find(kind, vr).ok_or_else(|| unknown(kind, vr))?;
@@ -188,6 +200,7 @@ impl Scooter {
             Access::Output(part, get, _) => get(self.outputs(part)?),
             Access::State(i) => Value::Real(self.continuous()?.0[i]),
             Access::Derivative(i) => Value::Real(self.continuous()?.1[i]),
+            Access::EventIndicator(i) => Value::Real(self.event_indicators()?[i]),
         })
     }
 
@@ -226,7 +239,8 @@ impl Scooter {
             Access::Calculated(_)
             | Access::Output(..)
             | Access::State(_)
-            | Access::Derivative(_) => {
+            | Access::Derivative(_)
+            | Access::EventIndicator(_) => {
                 return Err(Failure::error(format!(
                     "{} is a {} and cannot be set",
                     var.name,

@@ -37,6 +37,9 @@ pub enum Access {
     State(usize),
     /// The time derivative of the continuous state with this index.
     Derivative(usize),
+    /// The event indicator of Model Exchange with this index
+    /// ([`crate::model::continuous::indicators`]).
+    EventIndicator(usize),
 }
 
 /// One row of the table.
@@ -68,7 +71,7 @@ impl Variable {
             Access::Calculated(_) => "calculatedParameter",
             Access::Input { .. } => "input",
             Access::Output(..) => "output",
-            Access::State(_) | Access::Derivative(_) => "local",
+            Access::State(_) | Access::Derivative(_) | Access::EventIndicator(_) => "local",
         }
     }
     /// FMI variability attribute.
@@ -84,7 +87,9 @@ impl Variable {
         match self.access {
             Access::Parameter { .. } => Some("exact"),
             Access::Calculated(_) | Access::Output(..) => Some("calculated"),
-            Access::State(_) | Access::Derivative(_) => Some("calculated"),
+            Access::State(_) | Access::Derivative(_) | Access::EventIndicator(_) => {
+                Some("calculated")
+            }
             Access::Input { .. } => None,
         }
     }
@@ -189,6 +194,21 @@ macro_rules! state {
     };
 }
 
+macro_rules! indicator {
+    ($name:literal, $vr:literal, $index:expr, $desc:literal) => {
+        Variable {
+            name: $name,
+            vr: $vr,
+            kind: Kind::Real,
+            access: Access::EventIndicator($index),
+            unit: Some("N"),
+            display_unit: None,
+            range: Range::Any,
+            description: $desc,
+        }
+    };
+}
+
 macro_rules! derivative {
     ($of:literal, $index:expr, $unit:literal) => {
         Variable {
@@ -215,7 +235,8 @@ const N: Option<&str> = Some("N");
 const NONE: Option<&str> = None;
 
 /// Every variable, in modelDescription order (inputs, parameters, calculated parameters,
-/// outputs, the continuous states that are no outputs, the state derivatives).
+/// outputs, the continuous states that are no outputs, the event indicators, the state
+/// derivatives).
 pub static VARIABLES: &[Variable] = &[
     Variable {
         name: limits::ROAD_HEIGHT.name,
@@ -447,6 +468,8 @@ pub static VARIABLES: &[Variable] = &[
     state!("feet.awx_int4", 641, INT4 + 1, "m4/s7", "Integral of feet.awx^4 since the start"),
     state!("seat.awz_int4", 642, INT4 + 2, "m4/s7", "Integral of seat.awz^4 since the start"),
     state!("seat.awx_int4", 643, INT4 + 3, "m4/s7", "Integral of seat.awx^4 since the start"),
+    indicator!("tire.front_indicator", 650, 0, "Event indicator of the front tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without"),
+    indicator!("tire.rear_indicator", 651, 1, "Event indicator of the rear tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without"),
     derivative!("body.z", 0, "m/s"),
     derivative!("body.pitch", 1, "rad/s"),
     derivative!("wheel_front.z", 2, "m/s"),

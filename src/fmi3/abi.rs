@@ -4,8 +4,9 @@
 
 /// Emits every `extern "C"` fmi3* function of the FMI 3.0 standard for one model type (a
 /// [`Fmi3Slave`](crate::fmi3::slave::Fmi3Slave)), in a module `fmi3_exports` re-exported where
-/// the macro is invoked: Co-Simulation in full, everything else refused with a logged reason.
-/// Invoke it once per shared library.
+/// the macro is invoked: Co-Simulation and Model Exchange in full (the latter through
+/// [`fmi3_model_exchange!`](crate::fmi3_model_exchange)), everything else refused with a
+/// logged reason. Invoke it once per shared library.
 #[macro_export]
 macro_rules! export_fmi3 {
     ($model:ty) => {
@@ -63,27 +64,6 @@ macro_rules! export_fmi3 {
             }
 
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                name: fmi3String,
-                _token: fmi3String,
-                _resource_path: fmi3String,
-                _visible: fmi3Boolean,
-                _logging_on: fmi3Boolean,
-                environment: fmi3InstanceEnvironment,
-                log_message: fmi3LogMessageCallback,
-            ) -> fmi3Instance {
-                // SAFETY: as for fmi3InstantiateCoSimulation.
-                contained(std::ptr::null_mut(), || unsafe {
-                    refuse_instantiation::<Model>(
-                        "fmi3InstantiateModelExchange",
-                        name,
-                        environment,
-                        log_message,
-                    )
-                })
-            }
-
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
                 name: fmi3String,
                 _token: fmi3String,
@@ -109,8 +89,8 @@ macro_rules! export_fmi3 {
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-                // SAFETY: `instance` is null or from fmi3InstantiateCoSimulation (FMI 3.0);
-                // the FMI 2.0 body checks it; `contained` catches any panic.
+                // SAFETY: `instance` is null or from an fmi3Instantiate function (FMI 3.0); the
+                // FMI 2.0 body checks it; `contained` catches any panic.
                 contained((), || unsafe {
                     $crate::fmi2::calls::free_instance::<Model>(instance)
                 })
@@ -123,9 +103,10 @@ macro_rules! export_fmi3 {
                 n: usize,
                 categories: *const fmi3String,
             ) -> fmi3Status {
-                // SAFETY: `instance` is null or from fmi3InstantiateCoSimulation and the
-                // master passes the arrays as FMI 3.0 defines them; `with_instance` checks
-                // `instance` and each callee checks its pointers. So for every call below.
+                // SAFETY: `instance` is null or from an fmi3Instantiate function and the master
+                // passes the arrays as FMI 3.0 defines them; `with_instance` checks `instance`
+                // and each callee checks its pointers. So for every call below (and in
+                // `fmi3_model_exchange!`).
                 unsafe {
                     with_instance::<Model, _>(
                         instance,
@@ -190,10 +171,11 @@ macro_rules! export_fmi3 {
             }
 
             $crate::fmi3_get_set! {
-                fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, Float64, float64_of, float64;
-                fmi3GetInt32, fmi3SetInt32, fmi3Int32, Int32, int32_of, int32;
-                fmi3GetInt64, fmi3SetInt64, fmi3Int64, Enumeration, int64_of, int64;
-                fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, Boolean, boolean_of, boolean;
+                fmi3GetFloat64, fmi3SetFloat64, Set, fmi3Float64, Float64, float64_of, float64;
+                fmi3GetInt32, fmi3SetInt32, SetDiscrete, fmi3Int32, Int32, int32_of, int32;
+                fmi3GetInt64, fmi3SetInt64, SetDiscrete, fmi3Int64, Enumeration, int64_of, int64;
+                fmi3GetBoolean, fmi3SetBoolean, SetDiscrete, fmi3Boolean, Boolean, boolean_of,
+                    boolean;
             }
 
             #[no_mangle]
@@ -222,7 +204,7 @@ macro_rules! export_fmi3 {
             ) -> fmi3Status {
                 // SAFETY: see fmi3SetDebugLogging.
                 unsafe {
-                    with_instance::<Model, _>(instance, Call::Set, "fmi3SetString", |i| {
+                    with_instance::<Model, _>(instance, Call::SetDiscrete, "fmi3SetString", |i| {
                         set_strings(i, vr, n_vr, values, n_values)
                     })
                 }
@@ -238,13 +220,13 @@ macro_rules! export_fmi3 {
                 Get: fmi3GetUInt64(_v: *mut fmi3UInt64, _n: usize) => "UInt64";
                 Get: fmi3GetBinary(_s: *mut usize, _v: *mut fmi3Binary, _n: usize) => "Binary";
                 Set: fmi3SetFloat32(_v: *const fmi3Float32, _n: usize) => "Float32";
-                Set: fmi3SetInt8(_v: *const fmi3Int8, _n: usize) => "Int8";
-                Set: fmi3SetUInt8(_v: *const fmi3UInt8, _n: usize) => "UInt8";
-                Set: fmi3SetInt16(_v: *const fmi3Int16, _n: usize) => "Int16";
-                Set: fmi3SetUInt16(_v: *const fmi3UInt16, _n: usize) => "UInt16";
-                Set: fmi3SetUInt32(_v: *const fmi3UInt32, _n: usize) => "UInt32";
-                Set: fmi3SetUInt64(_v: *const fmi3UInt64, _n: usize) => "UInt64";
-                Set: fmi3SetBinary(_s: *const usize, _v: *const fmi3Binary, _n: usize) => "Binary";
+                SetDiscrete: fmi3SetInt8(_v: *const fmi3Int8, _n: usize) => "Int8";
+                SetDiscrete: fmi3SetUInt8(_v: *const fmi3UInt8, _n: usize) => "UInt8";
+                SetDiscrete: fmi3SetInt16(_v: *const fmi3Int16, _n: usize) => "Int16";
+                SetDiscrete: fmi3SetUInt16(_v: *const fmi3UInt16, _n: usize) => "UInt16";
+                SetDiscrete: fmi3SetUInt32(_v: *const fmi3UInt32, _n: usize) => "UInt32";
+                SetDiscrete: fmi3SetUInt64(_v: *const fmi3UInt64, _n: usize) => "UInt64";
+                SetDiscrete: fmi3SetBinary(_s: *const usize, _v: *const fmi3Binary, _n: usize) => "Binary";
             }
 
             #[no_mangle]
@@ -375,10 +357,10 @@ macro_rules! export_fmi3 {
             }
 
             $crate::fmi3_refused! {
-                EnterStepMode: fmi3EnterStepMode() => "fmi3EnterStepMode (no Event Mode)";
+                EnterStepMode: fmi3EnterStepMode()
+                    => "fmi3EnterStepMode (no Event Mode in Co-Simulation)";
                 ExitConfigurationMode: fmi3ExitConfigurationMode()
                     => "fmi3ExitConfigurationMode (no configuration mode)";
-                Unsupported: fmi3EnterEventMode() => "Event Mode (hasEventMode = false)";
                 Unsupported: fmi3EnterConfigurationMode()
                     => "Configuration Mode (the FMU has no structural parameters)";
                 Unsupported: fmi3GetNumberOfVariableDependencies(_vr: fmi3ValueReference,
@@ -389,16 +371,6 @@ macro_rules! export_fmi3 {
                     _independent_elements: *mut usize, _kinds: *mut fmi3DependencyKind,
                     _n: usize)
                     => "Dependencies at run time (ModelStructure lists them)";
-                Unsupported: fmi3GetDirectionalDerivative(_unknowns: *const fmi3ValueReference,
-                    _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize,
-                    _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64,
-                    _n_sensitivity: usize)
-                    => "fmi3GetDirectionalDerivative (providesDirectionalDerivatives = false)";
-                Unsupported: fmi3GetAdjointDerivative(_unknowns: *const fmi3ValueReference,
-                    _n_unknowns: usize, _knowns: *const fmi3ValueReference, _n_knowns: usize,
-                    _seed: *const fmi3Float64, _n_seed: usize, _sensitivity: *mut fmi3Float64,
-                    _n_sensitivity: usize)
-                    => "fmi3GetAdjointDerivative (providesAdjointDerivatives = false)";
                 Unsupported: fmi3GetOutputDerivatives(_vr: *const fmi3ValueReference,
                     _n_vr: usize, _orders: *const fmi3Int32, _values: *mut fmi3Float64,
                     _n_values: usize)
@@ -437,35 +409,13 @@ macro_rules! export_fmi3 {
                     _counters: *const fmi3UInt64, _resolutions: *const fmi3UInt64)
                     => "Clocks (the FMU has none)";
                 Unsupported: fmi3EvaluateDiscreteStates()
-                    => "fmi3EvaluateDiscreteStates (no Event Mode)";
-                Unsupported: fmi3UpdateDiscreteStates(_update: *mut fmi3Boolean,
-                    _terminate: *mut fmi3Boolean, _nominals_changed: *mut fmi3Boolean,
-                    _values_changed: *mut fmi3Boolean, _next_defined: *mut fmi3Boolean,
-                    _next: *mut fmi3Float64)
-                    => "fmi3UpdateDiscreteStates (no Event Mode)";
-                Unsupported: fmi3EnterContinuousTimeMode() => MODEL_EXCHANGE;
-                Unsupported: fmi3CompletedIntegratorStep(_no_set_prior: fmi3Boolean,
-                    _enter_event_mode: *mut fmi3Boolean, _terminate: *mut fmi3Boolean)
-                    => MODEL_EXCHANGE;
-                Unsupported: fmi3SetTime(_time: fmi3Float64) => MODEL_EXCHANGE;
-                Unsupported: fmi3SetContinuousStates(_x: *const fmi3Float64, _n: usize)
-                    => MODEL_EXCHANGE;
-                Unsupported: fmi3GetContinuousStateDerivatives(_dx: *mut fmi3Float64, _n: usize)
-                    => MODEL_EXCHANGE;
-                Unsupported: fmi3GetEventIndicators(_z: *mut fmi3Float64, _n: usize)
-                    => MODEL_EXCHANGE;
-                Unsupported: fmi3GetContinuousStates(_x: *mut fmi3Float64, _n: usize)
-                    => MODEL_EXCHANGE;
-                Unsupported: fmi3GetNominalsOfContinuousStates(_x: *mut fmi3Float64, _n: usize)
-                    => MODEL_EXCHANGE;
-                Unsupported: fmi3GetNumberOfEventIndicators(_n: *mut usize) => MODEL_EXCHANGE;
-                Unsupported: fmi3GetNumberOfContinuousStates(_n: *mut usize) => MODEL_EXCHANGE;
+                    => "fmi3EvaluateDiscreteStates (providesEvaluateDiscreteStates = false)";
                 Unsupported: fmi3ActivateModelPartition(_clock: fmi3ValueReference,
                     _time: fmi3Float64)
                     => "Scheduled Execution";
             }
 
-            const MODEL_EXCHANGE: &str = "Model Exchange (this FMU is Co-Simulation only)";
+            $crate::fmi3_model_exchange!();
         }
         pub use fmi3_exports::*;
     };
@@ -476,7 +426,8 @@ macro_rules! export_fmi3 {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! fmi3_get_set {
-    ($($get:ident, $set:ident, $t:ty, $type3:ident, $read:ident, $write:ident;)*) => {$(
+    ($($get:ident, $set:ident, $set_call:ident, $t:ty, $type3:ident, $read:ident,
+        $write:ident;)*) => {$(
         #[no_mangle]
         pub unsafe extern "C" fn $get(
             instance: fmi3Instance,
@@ -503,7 +454,7 @@ macro_rules! fmi3_get_set {
         ) -> fmi3Status {
             // SAFETY: see fmi3SetDebugLogging.
             unsafe {
-                with_instance::<Model, _>(instance, Call::Set, stringify!($set), |i| {
+                with_instance::<Model, _>(instance, Call::$set_call, stringify!($set), |i| {
                     set(i, Type3::$type3, vr, n_vr, values, n_values, $write)
                 })
             }

@@ -30,6 +30,62 @@ pub unsafe fn instantiate<M: Fmi3Slave>(
     log_message: fmi3LogMessageCallback,
     logging_on: bool,
 ) -> fmi3Instance {
+    let cs_arguments = || {
+        if event_mode_used {
+            return Err(
+                "eventModeUsed = true, but this FMU has no Event Mode in Co-Simulation (hasEventMode = false)"
+                    .into(),
+            );
+        }
+        if n_required_intermediate > 0 {
+            return Err(format!(
+                "{n_required_intermediate} requiredIntermediateVariables given, but this FMU offers no intermediate update (providesIntermediateUpdate = false)"
+            ));
+        }
+        Ok(())
+    };
+    let callbacks = Callbacks {
+        environment,
+        log_message,
+        logging_on,
+    };
+    // SAFETY: the caller's contract is that of `new_instance`.
+    unsafe {
+        new_instance::<M>(
+            "fmi3InstantiateCoSimulation",
+            Interface::CoSimulation,
+            [name, token, resource_path],
+            callbacks,
+            cs_arguments,
+        )
+    }
+}
+
+/// The master's logger callback of an instance about to be created.
+pub struct Callbacks {
+    /// Passed back with every message.
+    pub environment: fmi3InstanceEnvironment,
+    /// The master's logger, if any.
+    pub log_message: fmi3LogMessageCallback,
+    /// The instantiation's loggingOn.
+    pub logging_on: bool,
+}
+
+/// What every instantiation function checks before allocating (a non-empty name, this
+/// binary's instantiation token, the interface's own arguments in `check`), then a new
+/// instance of `interface`; NULL, with the reason logged, if anything is wrong.
+///
+/// # Safety
+/// `strings` (instanceName, instantiationToken, resourcePath) must be null or NUL-terminated;
+/// the callback, if given, must be callable with the environment for the instance's life.
+pub unsafe fn new_instance<M: Fmi3Slave>(
+    function: &str,
+    interface: Interface,
+    strings: [fmi3String; 3],
+    callbacks: Callbacks,
+    check: impl FnOnce() -> Result<(), String>,
+) -> fmi3Instance {
+    let [name, token, resource_path] = strings;
     // SAFETY: `name` is null or a NUL-terminated string (FMI 3.0).
     let given_name = unsafe { string_arg(name) }.unwrap_or("");
     let shown = if given_name.is_empty() {
@@ -37,9 +93,14 @@ pub unsafe fn instantiate<M: Fmi3Slave>(
     } else {
         given_name
     };
-    let logger = Logger::fmi3(log_message, environment, shown, logging_on);
+    let logger = Logger::fmi3(
+        callbacks.log_message,
+        callbacks.environment,
+        shown,
+        callbacks.logging_on,
+    );
     let refuse = |why: String| {
-        logger.log(fmi3Error, &format!("fmi3InstantiateCoSimulation: {why}"));
+        logger.log(fmi3Error, &format!("{function}: {why}"));
         std::ptr::null_mut()
     };
     if given_name.is_empty() {
@@ -56,28 +117,19 @@ pub unsafe fn instantiate<M: Fmi3Slave>(
             ))
         }
     }
-    if event_mode_used {
-        return refuse(
-            "eventModeUsed = true, but this FMU has no Event Mode (hasEventMode = false)".into(),
-        );
+    if interface == Interface::ModelExchange && !M::MODEL_EXCHANGE {
+        return refuse("this FMU implements FMI 3.0 Co-Simulation only".into());
     }
-    if n_required_intermediate > 0 {
-        return refuse(format!(
-            "{n_required_intermediate} requiredIntermediateVariables given, but this FMU offers no intermediate update (providesIntermediateUpdate = false)"
-        ));
+    if let Err(why) = check() {
+        return refuse(why);
     }
     // SAFETY: `resource_path` is null or a NUL-terminated string (FMI 3.0): a directory path.
     let resources = unsafe { string_arg(resource_path) }.map(Path::new);
-    logger.log(fmi3OK, "fmi3InstantiateCoSimulation: instance created");
-    Box::into_raw(Box::new(Instance::<M>::new(
-        logger,
-        resources,
-        Interface::CoSimulation,
-    ))) as fmi3Instance
+    logger.log(fmi3OK, &format!("{function}: instance created"));
+    Box::into_raw(Box::new(Instance::<M>::new(logger, resources, interface))) as fmi3Instance
 }
 
-/// fmi3InstantiateModelExchange and fmi3InstantiateScheduledExecution: logs why not and
-/// returns NULL.
+/// fmi3InstantiateScheduledExecution: logs why not and returns NULL.
 ///
 /// # Safety
 /// As for [`instantiate`].
@@ -92,7 +144,7 @@ pub unsafe fn refuse_instantiation<M: Fmi3Slave>(
     Logger::fmi3(log_message, environment, name, false).log(
         fmi3Error,
         &format!(
-            "{function}: this FMU implements FMI 3.0 Co-Simulation only (use fmi3InstantiateCoSimulation)"
+            "{function}: this FMU implements FMI 3.0 Co-Simulation and Model Exchange only (use fmi3InstantiateCoSimulation or fmi3InstantiateModelExchange)"
         ),
     );
     std::ptr::null_mut()
@@ -207,7 +259,7 @@ pub unsafe fn set<M: Fmi3Slave, T: Copy>(
         check_type::<M>(r, want)?;
         if r == M::TIME_VR {
             return Err(Failure::error(
-                "time is the independent variable: the master sets it through fmi3DoStep",
+                "time is the independent variable: the master sets it through fmi3DoStep or fmi3SetTime",
             ));
         }
         let value =

@@ -1,5 +1,6 @@
 //! FMI 3.0 modelDescription.xml of any model, rendered from the same [`ScalarVariable`]s as
-//! FMI 2.0's (with each variable's FMI 3.0 type), and the instantiation token derived from it.
+//! FMI 2.0's (with each variable's FMI 3.0 type, and Model Exchange's states and event
+//! indicators when the model has them), and the instantiation token derived from it.
 
 use std::io::Cursor;
 
@@ -54,6 +55,30 @@ fn bound(type3: Type3, x: f64) -> String {
     }
 }
 
+/// What Model Exchange adds to a description: the continuous states and the event indicators.
+#[derive(Clone, Debug)]
+pub struct Exchange3 {
+    /// The continuous states in order: value references of each state and of its derivative.
+    pub states: Vec<(u32, u32)>,
+    /// Value references of the event indicators, in order.
+    pub event_indicators: Vec<u32>,
+}
+
+/// The ModelExchange element's capability flags: as FMI 2.0's (no FMU states, directional
+/// derivatives, a completed-step call the model needs for MTVV), and adjoint derivatives
+/// from the same Jacobian.
+const MODEL_EXCHANGE: &[(&str, &str)] = &[
+    ("needsExecutionTool", "false"),
+    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+    ("canGetAndSetFMUState", "false"),
+    ("canSerializeFMUState", "false"),
+    ("providesDirectionalDerivatives", "true"),
+    ("providesAdjointDerivatives", "true"),
+    ("providesPerElementDependencies", "false"),
+    ("needsCompletedIntegratorStep", "true"),
+    ("providesEvaluateDiscreteStates", "false"),
+];
+
 /// The CoSimulation element's capability flags.
 const CO_SIMULATION: &[(&str, &str)] = &[
     ("needsExecutionTool", "false"),
@@ -72,12 +97,13 @@ const CO_SIMULATION: &[(&str, &str)] = &[
     ("providesEvaluateDiscreteStates", "false"),
 ];
 
-/// The XML with a given instantiation token.
+/// The XML with a given instantiation token, declaring Model Exchange too when `me` is given.
 pub fn render(
     info: &ModelInfo,
     units: &[Unit],
     types: &[EnumerationType],
     vars: &[Variable3],
+    me: Option<&Exchange3>,
     token: &str,
 ) -> String {
     let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
@@ -98,9 +124,21 @@ pub fn render(
             ("variableNamingConvention", "structured".into()),
         ],
     )));
-    let mut cs = vec![("modelIdentifier", info.model_identifier.to_string())];
-    cs.extend(CO_SIMULATION.iter().map(|(k, v)| (*k, v.to_string())));
-    write(Event::Empty(element("CoSimulation", &cs)));
+    let interface = |flags: &[(&'static str, &str)]| {
+        let mut attrs = vec![("modelIdentifier", info.model_identifier.to_string())];
+        attrs.extend(flags.iter().map(|(k, v)| (*k, v.to_string())));
+        attrs
+    };
+    if me.is_some() {
+        write(Event::Empty(element(
+            "ModelExchange",
+            &interface(MODEL_EXCHANGE),
+        )));
+    }
+    write(Event::Empty(element(
+        "CoSimulation",
+        &interface(CO_SIMULATION),
+    )));
     write(Event::Start(BytesStart::new("UnitDefinitions")));
     for (name, exponents, displays) in units {
         write(Event::Start(element("Unit", &[("name", name.to_string())])));
@@ -178,7 +216,8 @@ pub fn render(
     )));
     write(Event::Start(BytesStart::new("ModelVariables")));
     for v in vars {
-        write(Event::Empty(variable(v)));
+        let state = me.and_then(|m| m.states.iter().find(|(_, d)| *d == v.base.vr));
+        write(Event::Empty(variable(v, state.map(|(x, _)| *x))));
     }
     write(Event::End(BytesEnd::new("ModelVariables")));
     write(Event::Start(BytesStart::new("ModelStructure")));
@@ -192,15 +231,29 @@ pub fn render(
             ],
         )));
     }
-    // Outputs and calculated parameters are initial unknowns; no `dependencies` attribute
-    // means "depends on all knowns", which is always true.
-    for v in vars
-        .iter()
-        .filter(|v| matches!(v.base.causality, "output" | "calculatedParameter"))
-    {
+    let states = me.map_or(&[][..], |m| &m.states[..]);
+    for (_, derivative) in states {
+        write(Event::Empty(element(
+            "ContinuousStateDerivative",
+            &[("valueReference", derivative.to_string())],
+        )));
+    }
+    // Outputs and calculated parameters are initial unknowns, and in Model Exchange the states
+    // and their derivatives, in the order of ModelVariables; no `dependencies` attribute means
+    // "depends on all knowns", which is always true.
+    let in_states = |vr: u32| states.iter().any(|&(x, d)| x == vr || d == vr);
+    for v in vars.iter().filter(|v| {
+        matches!(v.base.causality, "output" | "calculatedParameter") || in_states(v.base.vr)
+    }) {
         write(Event::Empty(element(
             "InitialUnknown",
             &[("valueReference", v.base.vr.to_string())],
+        )));
+    }
+    for z in me.map_or(&[][..], |m| &m.event_indicators[..]) {
+        write(Event::Empty(element(
+            "EventIndicator",
+            &[("valueReference", z.to_string())],
         )));
     }
     write(Event::End(BytesEnd::new("ModelStructure")));
@@ -235,8 +288,9 @@ fn float_types(vars: &[Variable3]) -> Vec<(String, &'static str, Option<&'static
 }
 
 /// A ModelVariables element: the attributes of FMI 2.0's ScalarVariable and of its type
-/// element on one element named after the FMI 3.0 type.
-fn variable(v: &Variable3) -> BytesStart<'static> {
+/// element on one element named after the FMI 3.0 type; a state derivative names its state
+/// (`derivative`, by value reference in FMI 3.0).
+fn variable(v: &Variable3, state: Option<u32>) -> BytesStart<'static> {
     let b = &v.base;
     let mut attrs = vec![
         ("name", b.name.to_string()),
@@ -261,6 +315,9 @@ fn variable(v: &Variable3) -> BytesStart<'static> {
         if let Some(hi) = b.max {
             attrs.push(("max", bound(v.type3, hi)));
         }
+    }
+    if let Some(x) = state {
+        attrs.push(("derivative", x.to_string()));
     }
     if let Some(start) = &b.start {
         attrs.push((
@@ -287,6 +344,7 @@ pub fn token(
     units: &[Unit],
     types: &[EnumerationType],
     vars: &[Variable3],
+    me: Option<&Exchange3>,
 ) -> String {
-    crate::fmi2::description::guid_of(&render(info, units, types, vars, ""))
+    crate::fmi2::description::guid_of(&render(info, units, types, vars, me, ""))
 }

@@ -1,11 +1,12 @@
 //! The choke point every exported FMI 3.0 function goes through: the FMI 2.0 guard's design
 //! (pointer check, state machine, panic containment, status mapping, logging) over the FMI 3.0
-//! table. Pointer and array checks are the FMI 2.0 guard's own.
+//! table, in the column of the interface the instance was created for. Pointer and array
+//! checks are the FMI 2.0 guard's own.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::ffi::{fmi3Error, fmi3Instance, fmi3Status};
-use super::state_machine::{allowed, name, Call};
+use super::state_machine::{allowed_in, interface_name, mask, name, Call};
 use crate::fmi2::guard::{instance, panic_message};
 use crate::fmi2::slave::{CallResult, Failure, Instance, Slave};
 
@@ -14,8 +15,8 @@ pub use crate::fmi2::guard::{contained, out, slice, slice_mut};
 /// Runs `body` on the instance behind `c` if `call` is legal in its state.
 ///
 /// # Safety
-/// `c` must be null or a pointer returned by fmi3InstantiateCoSimulation and not yet freed
-/// (as for [`crate::fmi2::guard::instance`]).
+/// `c` must be null or a pointer returned by fmi3InstantiateCoSimulation or
+/// fmi3InstantiateModelExchange and not yet freed (as for [`crate::fmi2::guard::instance`]).
 pub unsafe fn with_instance<M: Slave, F: FnOnce(&mut Instance<M>) -> CallResult>(
     c: fmi3Instance,
     call: Call,
@@ -27,13 +28,17 @@ pub unsafe fn with_instance<M: Slave, F: FnOnce(&mut Instance<M>) -> CallResult>
         // Without an instance there is no logger to tell.
         return fmi3Error;
     };
-    if !allowed(call, inst.state()) {
+    if !allowed_in(call, inst.interface, inst.state()) {
+        let interface = interface_name(inst.interface);
+        let why = if mask(call, inst.interface) == 0 {
+            format!("not available in {interface}")
+        } else {
+            format!("see the FMI 3.0 {interface} state machine")
+        };
+        let state = name(inst.state());
         inst.logger.log(
             fmi3Error,
-            &format!(
-                "{function}: illegal call in state {} (see the FMI 3.0 co-simulation state machine)",
-                name(inst.state())
-            ),
+            &format!("{function}: illegal call in state {state} ({why})"),
         );
         return fmi3Error;
     }

@@ -1,15 +1,16 @@
 //! The scooter through FMI 3.0: its enumeration types, the FMI 3.0 type of each variable of
-//! the one table, its modelDescription.xml and instantiation token.
+//! the one table, Model Exchange's states and event indicators from the same table, its
+//! modelDescription.xml and instantiation token.
 
 use std::sync::OnceLock;
 
-use super::description::{self, EnumerationType, Variable3};
+use super::description::{self, EnumerationType, Exchange3, Variable3};
 use super::slave::{Fmi3Slave, Type3};
 use crate::fmi2::description::ScalarVariable;
 use crate::fmi2::instance::Scooter;
-use crate::fmi2::model_description::{scalar_variables, INFO};
+use crate::fmi2::model_description::{exchange_info, scalar_variables, INFO};
 use crate::fmi2::value::{Kind, Type};
-use crate::fmi2::variables::{find, UNITS};
+use crate::fmi2::variables::{find, Access, UNITS, VARIABLES};
 
 /// The Integer parameters that are enumerations in FMI 3.0, by value reference, with their
 /// types; the values are the FMI 2.0 codes.
@@ -105,13 +106,38 @@ fn types() -> Vec<EnumerationType> {
     ENUMERATIONS.iter().map(|(_, t)| t.clone()).collect()
 }
 
+/// Model Exchange: the states and derivatives of FMI 2.0's Model Exchange, and the event
+/// indicator variables in the order of their index.
+pub fn exchange() -> Exchange3 {
+    let mut indicators: Vec<(usize, u32)> = VARIABLES
+        .iter()
+        .filter_map(|v| match v.access {
+            Access::EventIndicator(i) => Some((i, v.vr)),
+            _ => None,
+        })
+        .collect();
+    indicators.sort_unstable();
+    let me = exchange_info();
+    assert_eq!(
+        indicators.len(),
+        me.event_indicators,
+        "one variable per event indicator"
+    );
+    Exchange3 {
+        states: me.states,
+        event_indicators: indicators.into_iter().map(|(_, vr)| vr).collect(),
+    }
+}
+
 /// instantiationToken derived from the interface (see [`description::token`]).
 pub fn token() -> &'static str {
     static TOKEN: OnceLock<String> = OnceLock::new();
-    TOKEN.get_or_init(|| description::token(&INFO, UNITS, &types(), &variables()))
+    TOKEN
+        .get_or_init(|| description::token(&INFO, UNITS, &types(), &variables(), Some(&exchange())))
 }
 
 /// The complete FMI 3.0 modelDescription.xml.
 pub fn model_description() -> String {
-    description::render(&INFO, UNITS, &types(), &variables(), token())
+    let me = exchange();
+    description::render(&INFO, UNITS, &types(), &variables(), Some(&me), token())
 }

@@ -1,6 +1,6 @@
 //! The scooter's FMI 3.0 functions compiled into this test binary (the one line of
-//! units/escooter_fmi3), and a minimal in-process master over them with a logger that records
-//! what the FMU says.
+//! units/escooter_fmi3), and a minimal in-process master over them (Co-Simulation or Model
+//! Exchange) with a logger that records what the FMU says.
 #![allow(dead_code)]
 
 use std::ffi::{c_void, CStr, CString};
@@ -11,7 +11,7 @@ use escooter::fmi2::instance::Scooter;
 use escooter::fmi2::variables::VARIABLES;
 use escooter::fmi3::ffi::*;
 use escooter::fmi3::scooter::token;
-use escooter::fmi3::state_machine::State;
+use escooter::fmi3::state_machine::{Interface, State};
 
 escooter::export_fmi3!(escooter::fmi2::instance::Scooter);
 
@@ -55,26 +55,43 @@ pub struct Slave3 {
 }
 
 impl Slave3 {
-    /// Instantiates with the right token; None (and the log) if that fails.
+    /// Instantiates a Co-Simulation instance with the given token; the log if that fails.
     pub fn try_new(name: &str, token: &str) -> Result<Slave3, Box<Log>> {
+        Self::try_new_of(Interface::CoSimulation, name, token)
+    }
+
+    /// Instantiates an instance of `interface` with the given token; the log if that fails.
+    pub fn try_new_of(interface: Interface, name: &str, token: &str) -> Result<Slave3, Box<Log>> {
         let log = Box::new(Log::default());
         let name = CString::new(name).unwrap();
         let token = CString::new(token).unwrap();
+        let env = &*log as *const Log as *mut c_void;
         let c = unsafe {
-            fmi3InstantiateCoSimulation(
-                name.as_ptr(),
-                token.as_ptr(),
-                std::ptr::null(),
-                fmi3False,
-                fmi3True,
-                fmi3False,
-                fmi3False,
-                std::ptr::null(),
-                0,
-                &*log as *const Log as *mut c_void,
-                Some(record),
-                None,
-            )
+            match interface {
+                Interface::CoSimulation => fmi3InstantiateCoSimulation(
+                    name.as_ptr(),
+                    token.as_ptr(),
+                    std::ptr::null(),
+                    fmi3False,
+                    fmi3True,
+                    fmi3False,
+                    fmi3False,
+                    std::ptr::null(),
+                    0,
+                    env,
+                    Some(record),
+                    None,
+                ),
+                Interface::ModelExchange => fmi3InstantiateModelExchange(
+                    name.as_ptr(),
+                    token.as_ptr(),
+                    std::ptr::null(),
+                    fmi3False,
+                    fmi3True,
+                    env,
+                    Some(record),
+                ),
+            }
         };
         if c.is_null() {
             return Err(log);
@@ -82,24 +99,35 @@ impl Slave3 {
         Ok(Slave3 { c, log })
     }
 
-    /// A fresh instance (Instantiated).
+    /// A fresh Co-Simulation instance (Instantiated).
     pub fn new() -> Slave3 {
-        Self::try_new("fmi3-test", token()).expect("instantiate")
+        Self::of(Interface::CoSimulation)
     }
 
-    /// A fresh instance on a short road (quick to initialise), in `state`; Error is set the
-    /// way the guard sets it after catching a panic.
+    /// A fresh instance of `interface` (Instantiated).
+    pub fn of(interface: Interface) -> Slave3 {
+        Self::try_new_of(interface, "fmi3-test", token()).expect("instantiate")
+    }
+
+    /// A fresh Co-Simulation instance on a short road (quick to initialise), in `state`.
     pub fn in_state(state: State) -> Slave3 {
-        let mut s = Slave3::new();
+        Self::in_state_of(Interface::CoSimulation, state)
+    }
+
+    /// A fresh instance of `interface` on a short road, in `state`; Error is set the way the
+    /// guard sets it after catching a panic.
+    pub fn in_state_of(interface: Interface, state: State) -> Slave3 {
+        let mut s = Slave3::of(interface);
         assert_eq!(s.set_f64("road.length", 10.0), fmi3OK);
         if state != State::Instantiated {
             assert_eq!(s.enter(0.0, None), fmi3OK, "enter");
         }
-        if matches!(
-            state,
-            State::StepComplete | State::Terminated | State::Error
-        ) {
+        if !matches!(state, State::Instantiated | State::InitializationMode) {
             assert_eq!(unsafe { fmi3ExitInitializationMode(s.c) }, fmi3OK, "exit");
+        }
+        if state == State::ContinuousTimeMode {
+            s.update_discrete_states();
+            assert_eq!(unsafe { fmi3EnterContinuousTimeMode(s.c) }, fmi3OK);
         }
         match state {
             State::Terminated => assert_eq!(unsafe { fmi3Terminate(s.c) }, fmi3OK),
@@ -109,6 +137,24 @@ impl Slave3 {
         }
         assert_eq!(s.state(), state);
         s
+    }
+
+    pub fn interface(&self) -> Interface {
+        unsafe { guard::instance::<Scooter>(self.c) }
+            .expect("a live instance")
+            .interface
+    }
+
+    /// fmi3UpdateDiscreteStates, which must succeed and set every output: this model has no
+    /// time events and its states never jump.
+    pub fn update_discrete_states(&self) {
+        let (mut a, mut b, mut c, mut d, mut e, mut t) = (9u8, 9u8, 9u8, 9u8, 9u8, f64::NAN);
+        let status = unsafe {
+            fmi3UpdateDiscreteStates(self.c, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t)
+        };
+        assert_eq!(status, fmi3OK, "{}", self.last_message());
+        assert_eq!((a, b, c, d, e), (0, 0, 0, 0, 0));
+        assert_eq!(t, 0.0, "nextEventTime is set even when undefined");
     }
 
     pub fn instance(&mut self) -> &mut escooter::fmi2::instance::Instance {

@@ -7,11 +7,12 @@ use crate::fmi3_common::*;
 use crate::functions::{error, Ctx, Expect, OK};
 use escooter::fmi3::ffi::*;
 use escooter::fmi3::scooter::token;
-use escooter::fmi3::state_machine::State;
+use escooter::fmi3::state_machine::{Interface, State};
 
 pub struct Argument {
     pub function: &'static str,
     pub what: &'static str,
+    pub interface: Interface,
     pub state: State,
     pub call: fn(&mut Ctx, &Slave3) -> Option<fmi3Status>,
     pub expect: Expect,
@@ -27,15 +28,36 @@ const fn a(
     Argument {
         function,
         what,
+        interface: Interface::CoSimulation,
         state,
         call,
         expect,
     }
 }
 
+/// A case on a Model Exchange instance.
+const fn me(
+    function: &'static str,
+    what: &'static str,
+    state: State,
+    call: fn(&mut Ctx, &Slave3) -> Option<fmi3Status>,
+    expect: Expect,
+) -> Argument {
+    Argument {
+        interface: Interface::ModelExchange,
+        ..a(function, what, state, call, expect)
+    }
+}
+
 const STEP: State = State::StepComplete;
+const EVENT: State = State::EventMode;
+const CONT: State = State::ContinuousTimeMode;
+const NX: usize = crate::functions::NX;
+const NZ: usize = crate::functions::NZ;
+const BIG: usize = usize::MAX;
 const INIT: State = State::InitializationMode;
 const INST: State = State::Instantiated;
+const TERM: State = State::Terminated;
 const F64: u32 = 500; // feet.a_z
 
 fn discard(reason: &'static str) -> Expect {
@@ -62,6 +84,59 @@ fn step_without(k: usize, s: &Slave3) -> fmi3Status {
         "a refused step does not advance"
     );
     status
+}
+
+/// A pointer one byte past an aligned buffer: misaligned for anything wider than a byte.
+fn misaligned<T>() -> *mut T {
+    let buf: &'static mut [u64; 8] = Box::leak(Box::new([0; 8]));
+    (buf.as_mut_ptr() as usize + 1) as *mut T
+}
+
+/// fmi3UpdateDiscreteStates with output `k` NULL (or misaligned for `k` = 6): refused before
+/// anything changes, every other output left as it was.
+fn update_without(k: usize, s: &Slave3) -> fmi3Status {
+    let mut flags = [7u8; 5];
+    let mut next = 7.0;
+    let mut p: Vec<*mut u8> = flags.iter_mut().map(|f| f as *mut u8).collect();
+    let mut t: *mut f64 = &mut next;
+    match k {
+        0..=4 => p[k] = std::ptr::null_mut(),
+        5 => t = std::ptr::null_mut(),
+        _ => t = misaligned(),
+    }
+    let status = unsafe { fmi3UpdateDiscreteStates(s.c, p[0], p[1], p[2], p[3], p[4], t) };
+    assert_eq!(
+        (flags, next),
+        ([7; 5], 7.0),
+        "a refused call writes nothing"
+    );
+    status
+}
+
+/// fmi3InstantiateModelExchange with one argument wrong: NULL and a logged reason.
+fn instantiate_me(name: Option<&str>, token: &str, reason: &str) {
+    let log = Box::new(Log::default());
+    let name = name.map(|n| CString::new(n).unwrap());
+    let token = CString::new(token).unwrap();
+    let c = unsafe {
+        fmi3InstantiateModelExchange(
+            name.as_ref().map_or(std::ptr::null(), |n| n.as_ptr()),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            1,
+            &*log as *const Log as *mut c_void,
+            Some(record),
+        )
+    };
+    assert!(c.is_null(), "instantiated despite a bad argument");
+    let messages = log.messages.lock().unwrap();
+    assert!(
+        messages.iter().any(|m| m.0 == fmi3Error
+            && m.2.starts_with("fmi3InstantiateModelExchange")
+            && m.2.contains(reason)),
+        "{messages:?}"
+    );
 }
 
 /// fmi3InstantiateCoSimulation with one argument wrong: NULL and a logged reason.
@@ -520,6 +595,459 @@ pub fn cases() -> Vec<Argument> {
                 None
             },
             crate::functions::DONE,
+        ),
+        me(
+            "fmi3InstantiateModelExchange",
+            "wrong token",
+            INST,
+            |_, _| {
+                instantiate_me(
+                    Some("x"),
+                    "{00000000-0000-0000-0000-000000000000}",
+                    "instantiationToken",
+                );
+                None
+            },
+            crate::functions::DONE,
+        ),
+        me(
+            "fmi3InstantiateModelExchange",
+            "null name",
+            INST,
+            |_, _| {
+                instantiate_me(None, token(), "instanceName");
+                None
+            },
+            crate::functions::DONE,
+        ),
+        me(
+            "fmi3InstantiateModelExchange",
+            "the Co-Simulation archive's FMI 2.0 GUID as token",
+            INST,
+            |_, _| {
+                instantiate_me(
+                    Some("x"),
+                    escooter::fmi2::model_description::guid(),
+                    "instantiationToken",
+                );
+                None
+            },
+            crate::functions::DONE,
+        ),
+        me(
+            "fmi3UpdateDiscreteStates",
+            "discreteStatesNeedUpdate NULL",
+            EVENT,
+            |_, s| Some(update_without(0, s)),
+            error("NULL"),
+        ),
+        me(
+            "fmi3UpdateDiscreteStates",
+            "terminateSimulation NULL",
+            EVENT,
+            |_, s| Some(update_without(1, s)),
+            error("NULL"),
+        ),
+        me(
+            "fmi3UpdateDiscreteStates",
+            "nominalsOfContinuousStatesChanged NULL",
+            EVENT,
+            |_, s| Some(update_without(2, s)),
+            error("NULL"),
+        ),
+        me(
+            "fmi3UpdateDiscreteStates",
+            "valuesOfContinuousStatesChanged NULL",
+            EVENT,
+            |_, s| Some(update_without(3, s)),
+            error("NULL"),
+        ),
+        me(
+            "fmi3UpdateDiscreteStates",
+            "nextEventTimeDefined NULL",
+            EVENT,
+            |_, s| Some(update_without(4, s)),
+            error("NULL"),
+        ),
+        me(
+            "fmi3UpdateDiscreteStates",
+            "nextEventTime NULL",
+            EVENT,
+            |_, s| Some(update_without(5, s)),
+            error("NULL"),
+        ),
+        me(
+            "fmi3UpdateDiscreteStates",
+            "nextEventTime misaligned",
+            EVENT,
+            |_, s| Some(update_without(6, s)),
+            error("aligned"),
+        ),
+        me(
+            "fmi3CompletedIntegratorStep",
+            "enterEventMode NULL",
+            CONT,
+            |_, s| {
+                let mut t = 7u8;
+                let status = unsafe {
+                    fmi3CompletedIntegratorStep(s.c, fmi3True, std::ptr::null_mut(), &mut t)
+                };
+                assert_eq!(t, 7, "nothing written");
+                Some(status)
+            },
+            error("NULL"),
+        ),
+        me(
+            "fmi3CompletedIntegratorStep",
+            "terminateSimulation NULL",
+            CONT,
+            |_, s| {
+                let mut e = 7u8;
+                let status = unsafe {
+                    fmi3CompletedIntegratorStep(s.c, fmi3True, &mut e, std::ptr::null_mut())
+                };
+                assert_eq!(e, 7, "nothing written");
+                Some(status)
+            },
+            error("NULL"),
+        ),
+        me(
+            "fmi3SetTime",
+            "time NaN",
+            CONT,
+            |_, s| Some(unsafe { fmi3SetTime(s.c, f64::NAN) }),
+            error("not finite"),
+        ),
+        me(
+            "fmi3SetTime",
+            "time +inf",
+            CONT,
+            |_, s| Some(unsafe { fmi3SetTime(s.c, f64::INFINITY) }),
+            error("not finite"),
+        ),
+        me(
+            "fmi3SetContinuousStates",
+            "states NULL",
+            CONT,
+            |_, s| Some(unsafe { fmi3SetContinuousStates(s.c, std::ptr::null(), NX) }),
+            error("NULL"),
+        ),
+        me(
+            "fmi3SetContinuousStates",
+            "one state too few",
+            CONT,
+            |_, s| Some(unsafe { fmi3SetContinuousStates(s.c, [0.0; NX].as_ptr(), NX - 1) }),
+            error("announced"),
+        ),
+        me(
+            "fmi3SetContinuousStates",
+            "a NaN state",
+            CONT,
+            |_, s| {
+                let mut x = [f64::NAN; NX];
+                assert_eq!(
+                    unsafe { fmi3GetContinuousStates(s.c, x.as_mut_ptr(), NX) },
+                    fmi3OK
+                );
+                let before = x;
+                x[4] = f64::NAN;
+                let status = unsafe { fmi3SetContinuousStates(s.c, x.as_ptr(), NX) };
+                let mut after = [f64::NAN; NX];
+                unsafe { fmi3GetContinuousStates(s.c, after.as_mut_ptr(), NX) };
+                assert_eq!(after, before, "a refused state changes nothing");
+                Some(status)
+            },
+            error("not finite"),
+        ),
+        me(
+            "fmi3GetContinuousStateDerivatives",
+            "derivatives NULL",
+            EVENT,
+            |_, s| {
+                Some(unsafe { fmi3GetContinuousStateDerivatives(s.c, std::ptr::null_mut(), NX) })
+            },
+            error("NULL"),
+        ),
+        me(
+            "fmi3GetContinuousStateDerivatives",
+            "nContinuousStates usize::MAX",
+            CONT,
+            |_, s| Some(unsafe { fmi3GetContinuousStateDerivatives(s.c, [0.0].as_mut_ptr(), BIG) }),
+            error("announced"),
+        ),
+        me(
+            "fmi3GetContinuousStateDerivatives",
+            "misaligned",
+            INIT,
+            |_, s| Some(unsafe { fmi3GetContinuousStateDerivatives(s.c, misaligned(), NX) }),
+            error("aligned"),
+        ),
+        me(
+            "fmi3GetContinuousStates",
+            "nContinuousStates 0",
+            CONT,
+            |_, s| Some(unsafe { fmi3GetContinuousStates(s.c, std::ptr::null_mut(), 0) }),
+            error("announced"),
+        ),
+        me(
+            "fmi3GetNominalsOfContinuousStates",
+            "nominals NULL",
+            EVENT,
+            |_, s| {
+                Some(unsafe { fmi3GetNominalsOfContinuousStates(s.c, std::ptr::null_mut(), NX) })
+            },
+            error("NULL"),
+        ),
+        me(
+            "fmi3GetEventIndicators",
+            "three asked",
+            CONT,
+            |_, s| Some(unsafe { fmi3GetEventIndicators(s.c, [0.0; 3].as_mut_ptr(), 3) }),
+            error("announced"),
+        ),
+        me(
+            "fmi3GetEventIndicators",
+            "indicators NULL",
+            INIT,
+            |_, s| Some(unsafe { fmi3GetEventIndicators(s.c, std::ptr::null_mut(), NZ) }),
+            error("NULL"),
+        ),
+        me(
+            "fmi3GetNumberOfContinuousStates",
+            "count NULL",
+            INST,
+            |_, s| Some(unsafe { fmi3GetNumberOfContinuousStates(s.c, std::ptr::null_mut()) }),
+            error("NULL"),
+        ),
+        me(
+            "fmi3GetNumberOfEventIndicators",
+            "count misaligned",
+            EVENT,
+            |_, s| Some(unsafe { fmi3GetNumberOfEventIndicators(s.c, misaligned()) }),
+            error("aligned"),
+        ),
+        me(
+            "fmi3GetDirectionalDerivative",
+            "nSeed differs from nKnowns",
+            EVENT,
+            |_, s| {
+                let unknowns = [vr("der(body.vz)")];
+                let knowns = [vr("speed")];
+                let mut out = [0.0];
+                Some(unsafe {
+                    fmi3GetDirectionalDerivative(
+                        s.c,
+                        unknowns.as_ptr(),
+                        1,
+                        knowns.as_ptr(),
+                        1,
+                        [1.0, 2.0].as_ptr(),
+                        2,
+                        out.as_mut_ptr(),
+                        1,
+                    )
+                })
+            },
+            error("nSeed"),
+        ),
+        me(
+            "fmi3GetDirectionalDerivative",
+            "nSensitivity differs from nUnknowns",
+            CONT,
+            |_, s| {
+                let unknowns = [vr("der(body.vz)")];
+                let knowns = [vr("speed")];
+                let mut out = [0.0; 2];
+                Some(unsafe {
+                    fmi3GetDirectionalDerivative(
+                        s.c,
+                        unknowns.as_ptr(),
+                        1,
+                        knowns.as_ptr(),
+                        1,
+                        [1.0].as_ptr(),
+                        1,
+                        out.as_mut_ptr(),
+                        2,
+                    )
+                })
+            },
+            error("nSensitivity"),
+        ),
+        me(
+            "fmi3GetDirectionalDerivative",
+            "an output as unknown",
+            EVENT,
+            |_, s| {
+                let mut out = [0.0];
+                Some(unsafe {
+                    fmi3GetDirectionalDerivative(
+                        s.c,
+                        &vr("feet.a_z"),
+                        1,
+                        &vr("speed"),
+                        1,
+                        [1.0].as_ptr(),
+                        1,
+                        out.as_mut_ptr(),
+                        1,
+                    )
+                })
+            },
+            error("no state derivative"),
+        ),
+        me(
+            "fmi3GetDirectionalDerivative",
+            "a parameter as known",
+            TERM,
+            |_, s| {
+                let mut out = [0.0];
+                Some(unsafe {
+                    fmi3GetDirectionalDerivative(
+                        s.c,
+                        &vr("der(body.vz)"),
+                        1,
+                        &vr("tire.k"),
+                        1,
+                        [1.0].as_ptr(),
+                        1,
+                        out.as_mut_ptr(),
+                        1,
+                    )
+                })
+            },
+            error("neither"),
+        ),
+        me(
+            "fmi3GetDirectionalDerivative",
+            "NULL arrays of length 1",
+            CONT,
+            |_, s| {
+                Some(unsafe {
+                    fmi3GetDirectionalDerivative(
+                        s.c,
+                        std::ptr::null(),
+                        1,
+                        std::ptr::null(),
+                        1,
+                        std::ptr::null(),
+                        1,
+                        std::ptr::null_mut(),
+                        1,
+                    )
+                })
+            },
+            error("NULL"),
+        ),
+        me(
+            "fmi3GetDirectionalDerivative",
+            "nothing asked",
+            CONT,
+            |_, s| {
+                Some(unsafe {
+                    fmi3GetDirectionalDerivative(
+                        s.c,
+                        std::ptr::null(),
+                        0,
+                        std::ptr::null(),
+                        0,
+                        std::ptr::null(),
+                        0,
+                        std::ptr::null_mut(),
+                        0,
+                    )
+                })
+            },
+            OK,
+        ),
+        me(
+            "fmi3GetAdjointDerivative",
+            "nSeed differs from nUnknowns",
+            EVENT,
+            |_, s| {
+                let unknowns = [vr("der(body.vz)"), vr("der(body.pitch_rate)")];
+                let mut out = [0.0];
+                Some(unsafe {
+                    fmi3GetAdjointDerivative(
+                        s.c,
+                        unknowns.as_ptr(),
+                        2,
+                        &vr("speed"),
+                        1,
+                        [1.0].as_ptr(),
+                        1,
+                        out.as_mut_ptr(),
+                        1,
+                    )
+                })
+            },
+            error("nSeed"),
+        ),
+        me(
+            "fmi3GetAdjointDerivative",
+            "an unknown state as known, output untouched",
+            CONT,
+            |_, s| {
+                let knowns = [vr("speed"), 9999];
+                let mut out = [7.0; 2];
+                let status = unsafe {
+                    fmi3GetAdjointDerivative(
+                        s.c,
+                        &vr("der(body.vz)"),
+                        1,
+                        knowns.as_ptr(),
+                        2,
+                        [1.0].as_ptr(),
+                        1,
+                        out.as_mut_ptr(),
+                        2,
+                    )
+                };
+                assert_eq!(out, [7.0; 2], "a refused call writes nothing");
+                Some(status)
+            },
+            error("9999"),
+        ),
+        me(
+            "fmi3SetFloat64",
+            "speed NaN in Continuous-Time Mode",
+            CONT,
+            |_, s| Some(unsafe { fmi3SetFloat64(s.c, &vr("speed"), 1, &f64::NAN, 1) }),
+            discard("speed"),
+        ),
+        me(
+            "fmi3SetFloat64",
+            "a fixed parameter in Continuous-Time Mode",
+            CONT,
+            |_, s| Some(unsafe { fmi3SetFloat64(s.c, &vr("tire.k"), 1, &2e5, 1) }),
+            error("fixed parameter"),
+        ),
+        me(
+            "fmi3SetFloat64",
+            "time in Continuous-Time Mode",
+            CONT,
+            |_, s| Some(unsafe { fmi3SetFloat64(s.c, &0, 1, &1.0, 1) }),
+            error("fmi3SetTime"),
+        ),
+        me(
+            "fmi3SetFloat64",
+            "an event indicator",
+            EVENT,
+            |_, s| Some(unsafe { fmi3SetFloat64(s.c, &vr("tire.front_indicator"), 1, &1.0, 1) }),
+            error("cannot be set"),
+        ),
+        me(
+            "fmi3GetFloat64",
+            "a state derivative in Initialization Mode",
+            INIT,
+            |_, s| {
+                let mut v = [f64::NAN];
+                let status =
+                    unsafe { fmi3GetFloat64(s.c, &vr("der(distance)"), 1, v.as_mut_ptr(), 1) };
+                assert_eq!(v[0], 20.0 / 3.6, "the default speed");
+                Some(status)
+            },
+            OK,
         ),
     ]
 }

@@ -6,7 +6,7 @@ use std::ffi::c_void;
 use crate::fmi3_common::*;
 use escooter::fmi3::ffi::*;
 use escooter::fmi3::scooter::token;
-use escooter::fmi3::state_machine::{Call, State};
+use escooter::fmi3::state_machine::{Call, Interface, State};
 
 /// What a well-formed call should give where the state allows it: a status and, unless OK,
 /// a word of the logged reason.
@@ -124,7 +124,7 @@ fn not_string(_: State) -> Expect {
 }
 /// Setting a fixed parameter is only legal until the end of initialisation.
 fn fixed(state: State) -> Expect {
-    if state == State::StepComplete {
+    if matches!(state, State::StepComplete | State::EventMode) {
         error("fixed parameter")
     } else {
         OK
@@ -137,49 +137,49 @@ fn instantiate_checked(_: &mut Ctx, _: fmi3Instance) -> Option<fmi3Status> {
     None
 }
 
-/// An ME or SE instantiation: NULL, with the reason logged.
-fn refused_instantiation(me: bool) {
+fn instantiate_me_checked(_: &mut Ctx, _: fmi3Instance) -> Option<fmi3Status> {
+    let s = Slave3::of(Interface::ModelExchange);
+    assert!(!s.c.is_null());
+    assert_eq!(s.interface(), Interface::ModelExchange);
+    None
+}
+
+/// A Scheduled Execution instantiation: NULL, with the reason logged.
+fn refused_instantiation() {
     let log = Box::new(Log::default());
     let env = &*log as *const Log as *mut c_void;
     let token = std::ffi::CString::new(token()).unwrap();
     let c = unsafe {
-        if me {
-            fmi3InstantiateModelExchange(
-                c"me".as_ptr(),
-                token.as_ptr(),
-                std::ptr::null(),
-                0,
-                1,
-                env,
-                Some(record),
-            )
-        } else {
-            fmi3InstantiateScheduledExecution(
-                c"se".as_ptr(),
-                token.as_ptr(),
-                std::ptr::null(),
-                0,
-                1,
-                env,
-                Some(record),
-                None,
-                None,
-                None,
-            )
-        }
+        fmi3InstantiateScheduledExecution(
+            c"se".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            1,
+            env,
+            Some(record),
+            None,
+            None,
+            None,
+        )
     };
     assert!(c.is_null());
     let messages = log.messages.lock().unwrap();
     assert!(
         messages
             .iter()
-            .any(|m| m.0 == fmi3Error && m.2.contains("Co-Simulation only")),
+            .any(|m| m.0 == fmi3Error && m.2.contains("Co-Simulation and Model Exchange only")),
         "{messages:?}"
     );
 }
 
+/// The numbers of continuous states and event indicators.
+pub const NX: usize = 37;
+pub const NZ: usize = 2;
+
 const F64: u32 = 500; // feet.a_z
 const SPEED: u32 = 2;
+const DER_BODY_VZ: u32 = 703;
 
 pub static FUNCTIONS: &[Function] = &[
     f(
@@ -204,10 +204,7 @@ pub static FUNCTIONS: &[Function] = &[
     f(
         "fmi3InstantiateModelExchange",
         None,
-        |_, _| {
-            refused_instantiation(true);
-            None
-        },
+        instantiate_me_checked,
         done,
     ),
     f(
@@ -220,7 +217,7 @@ pub static FUNCTIONS: &[Function] = &[
         "fmi3InstantiateScheduledExecution",
         None,
         |_, _| {
-            refused_instantiation(false);
+            refused_instantiation();
             None
         },
         done,
@@ -251,9 +248,9 @@ pub static FUNCTIONS: &[Function] = &[
     ),
     f(
         "fmi3EnterEventMode",
-        Some(Call::Unsupported),
+        Some(Call::EnterEventMode),
         |_, c| Some(unsafe { fmi3EnterEventMode(c) }),
-        unsupported,
+        ok,
     ),
     f(
         "fmi3Terminate",
@@ -407,67 +404,67 @@ pub static FUNCTIONS: &[Function] = &[
     ),
     f(
         "fmi3SetInt8",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetInt8(c, &SPEED, 1, [5i8].as_ptr(), 1) }),
         no_variable,
     ),
     f(
         "fmi3SetUInt8",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetUInt8(c, &SPEED, 1, [5u8].as_ptr(), 1) }),
         no_variable,
     ),
     f(
         "fmi3SetInt16",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetInt16(c, &SPEED, 1, [5i16].as_ptr(), 1) }),
         no_variable,
     ),
     f(
         "fmi3SetUInt16",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetUInt16(c, &SPEED, 1, [5u16].as_ptr(), 1) }),
         no_variable,
     ),
     f(
         "fmi3SetInt32",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetInt32(c, &vr("road.seed"), 1, [3].as_ptr(), 1) }),
         fixed,
     ),
     f(
         "fmi3SetUInt32",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetUInt32(c, &SPEED, 1, [5u32].as_ptr(), 1) }),
         no_variable,
     ),
     f(
         "fmi3SetInt64",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetInt64(c, &vr("road.amplitude"), 1, [2i64].as_ptr(), 1) }),
         fixed,
     ),
     f(
         "fmi3SetUInt64",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetUInt64(c, &SPEED, 1, [5u64].as_ptr(), 1) }),
         no_variable,
     ),
     f(
         "fmi3SetBoolean",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetBoolean(c, &vr("tire.liftoff"), 1, [1u8].as_ptr(), 1) }),
         fixed,
     ),
     f(
         "fmi3SetString",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| Some(unsafe { fmi3SetString(c, &SPEED, 1, [c"x".as_ptr()].as_ptr(), 1) }),
         not_string,
     ),
     f(
         "fmi3SetBinary",
-        Some(Call::Set),
+        Some(Call::SetDiscrete),
         |_, c| {
             let data = [1u8];
             let (sizes, v) = ([1usize], [data.as_ptr()]);
@@ -577,13 +574,13 @@ pub static FUNCTIONS: &[Function] = &[
     ),
     f(
         "fmi3GetDirectionalDerivative",
-        Some(Call::Unsupported),
+        Some(Call::Derivative),
         |_, c| {
-            let (seed, mut out) = ([1.0], [0.0]);
-            Some(unsafe {
+            let (seed, mut out) = ([1.0], [f64::NAN]);
+            let status = unsafe {
                 fmi3GetDirectionalDerivative(
                     c,
-                    &F64,
+                    &DER_BODY_VZ,
                     1,
                     &SPEED,
                     1,
@@ -592,19 +589,21 @@ pub static FUNCTIONS: &[Function] = &[
                     out.as_mut_ptr(),
                     1,
                 )
-            })
+            };
+            assert!(status != fmi3OK || out[0].is_finite());
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3GetAdjointDerivative",
-        Some(Call::Unsupported),
+        Some(Call::Derivative),
         |_, c| {
-            let (seed, mut out) = ([1.0], [0.0]);
-            Some(unsafe {
+            let (seed, mut out) = ([1.0], [f64::NAN]);
+            let status = unsafe {
                 fmi3GetAdjointDerivative(
                     c,
-                    &F64,
+                    &DER_BODY_VZ,
                     1,
                     &SPEED,
                     1,
@@ -613,9 +612,11 @@ pub static FUNCTIONS: &[Function] = &[
                     out.as_mut_ptr(),
                     1,
                 )
-            })
+            };
+            assert!(status != fmi3OK || out[0].is_finite());
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3EnterConfigurationMode",
@@ -701,95 +702,118 @@ pub static FUNCTIONS: &[Function] = &[
     ),
     f(
         "fmi3UpdateDiscreteStates",
-        Some(Call::Unsupported),
+        Some(Call::UpdateDiscreteStates),
         |_, c| {
-            let (mut a, mut b, mut d, mut e, mut g, mut t) = (0u8, 0u8, 0u8, 0u8, 0u8, 0.0);
-            Some(unsafe {
+            let (mut a, mut b, mut d, mut e, mut g, mut t) = (9u8, 9u8, 9u8, 9u8, 9u8, f64::NAN);
+            let status = unsafe {
                 fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t)
-            })
+            };
+            if status == fmi3OK {
+                assert_eq!((a, b, d, e, g, t), (0, 0, 0, 0, 0, 0.0));
+            }
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3EnterContinuousTimeMode",
-        Some(Call::Unsupported),
+        Some(Call::EnterContinuousTimeMode),
         |_, c| Some(unsafe { fmi3EnterContinuousTimeMode(c) }),
-        unsupported,
+        ok,
     ),
     f(
         "fmi3CompletedIntegratorStep",
-        Some(Call::Unsupported),
+        Some(Call::CompletedIntegratorStep),
         |_, c| {
-            let (mut a, mut b) = (0u8, 0u8);
-            Some(unsafe { fmi3CompletedIntegratorStep(c, fmi3True, &mut a, &mut b) })
+            let (mut a, mut b) = (9u8, 9u8);
+            let status = unsafe { fmi3CompletedIntegratorStep(c, fmi3True, &mut a, &mut b) };
+            if status == fmi3OK {
+                assert_eq!((a, b), (0, 0));
+            }
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3SetTime",
-        Some(Call::Unsupported),
+        Some(Call::SetTime),
         |_, c| Some(unsafe { fmi3SetTime(c, 0.0) }),
-        unsupported,
+        ok,
     ),
     f(
         "fmi3SetContinuousStates",
-        Some(Call::Unsupported),
-        |_, c| Some(unsafe { fmi3SetContinuousStates(c, [0.0].as_ptr(), 1) }),
-        unsupported,
+        Some(Call::SetContinuousStates),
+        |_, c| Some(unsafe { fmi3SetContinuousStates(c, [0.0; NX].as_ptr(), NX) }),
+        ok,
     ),
     f(
         "fmi3GetContinuousStateDerivatives",
-        Some(Call::Unsupported),
+        Some(Call::GetContinuousStateDerivatives),
         |_, c| {
-            let mut x = [0.0];
-            Some(unsafe { fmi3GetContinuousStateDerivatives(c, x.as_mut_ptr(), 1) })
+            let mut x = [f64::NAN; NX];
+            let status = unsafe { fmi3GetContinuousStateDerivatives(c, x.as_mut_ptr(), NX) };
+            assert!(status != fmi3OK || x.iter().all(|v| v.is_finite()));
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3GetEventIndicators",
-        Some(Call::Unsupported),
+        Some(Call::GetEventIndicators),
         |_, c| {
-            let mut x = [0.0];
-            Some(unsafe { fmi3GetEventIndicators(c, x.as_mut_ptr(), 1) })
+            let mut z = [f64::NAN; NZ];
+            let status = unsafe { fmi3GetEventIndicators(c, z.as_mut_ptr(), NZ) };
+            assert!(
+                status != fmi3OK || z.iter().all(|v| *v > 0.0),
+                "both tyres down: {z:?}"
+            );
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3GetContinuousStates",
-        Some(Call::Unsupported),
+        Some(Call::GetContinuousStates),
         |_, c| {
-            let mut x = [0.0];
-            Some(unsafe { fmi3GetContinuousStates(c, x.as_mut_ptr(), 1) })
+            let mut x = [f64::NAN; NX];
+            let status = unsafe { fmi3GetContinuousStates(c, x.as_mut_ptr(), NX) };
+            assert!(status != fmi3OK || x.iter().all(|v| v.is_finite()));
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3GetNominalsOfContinuousStates",
-        Some(Call::Unsupported),
+        Some(Call::GetNominals),
         |_, c| {
-            let mut x = [0.0];
-            Some(unsafe { fmi3GetNominalsOfContinuousStates(c, x.as_mut_ptr(), 1) })
+            let mut x = [f64::NAN; NX];
+            let status = unsafe { fmi3GetNominalsOfContinuousStates(c, x.as_mut_ptr(), NX) };
+            assert!(status != fmi3OK || x.iter().all(|v| *v > 0.0));
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3GetNumberOfEventIndicators",
-        Some(Call::Unsupported),
+        Some(Call::GetNumber),
         |_, c| {
-            let mut n = 0;
-            Some(unsafe { fmi3GetNumberOfEventIndicators(c, &mut n) })
+            let mut n = 99;
+            let status = unsafe { fmi3GetNumberOfEventIndicators(c, &mut n) };
+            assert!(status != fmi3OK || n == NZ);
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3GetNumberOfContinuousStates",
-        Some(Call::Unsupported),
+        Some(Call::GetNumber),
         |_, c| {
-            let mut n = 0;
-            Some(unsafe { fmi3GetNumberOfContinuousStates(c, &mut n) })
+            let mut n = 99;
+            let status = unsafe { fmi3GetNumberOfContinuousStates(c, &mut n) };
+            assert!(status != fmi3OK || n == NX);
+            Some(status)
         },
-        unsupported,
+        ok,
     ),
     f(
         "fmi3EnterStepMode",
