@@ -20,6 +20,15 @@ def fmu() -> Path:
 
 
 @pytest.fixture(scope="session")
+def fmu3() -> Path:
+    """The FMI 3.0 archive (Co-Simulation and Model Exchange)."""
+    path = masters.FMU_PATH.parent / "escooter-fmi3.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: build it first with tools/build-fmu", pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="session")
 def outputs(fmu) -> list:
     names = masters.output_names(fmu)
     assert names, "the FMU declares no outputs"

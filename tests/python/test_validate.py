@@ -1,4 +1,5 @@
-"""The FMU passes fmpy's and fmu-manipulation-toolbox's checkers, which do reject a broken one."""
+"""Both archives (FMI 2.0 and FMI 3.0, each with Co-Simulation and Model Exchange) pass fmpy's
+and fmu-manipulation-toolbox's checkers, which do reject a broken one."""
 
 import re
 import subprocess
@@ -57,6 +58,13 @@ def test_fmpy_validate_fmu_finds_no_problem(fmu):
     assert validate_fmu(str(fmu)) == []
 
 
+def test_fmpy_validate_fmu_finds_no_problem_in_the_fmi3_archive(fmu3):
+    assert validate_fmu(str(fmu3)) == []
+    md = read_model_description(str(fmu3))
+    assert md.fmiVersion == "3.0"
+    assert md.modelExchange is not None and md.coSimulation is not None
+
+
 def test_fmpy_validate_fmu_rejects_duplicate_name(broken_fmu):
     problems = validate_fmu(str(broken_fmu))
     assert problems, "fmpy accepted a modelDescription with a duplicate variable name"
@@ -66,6 +74,13 @@ def test_fmutool_check_passes(fmu):
     code, errors, output = fmutool_check(fmu)
     assert (code, errors) == (0, []), output
     assert "compliant with FMI-2.0" in output, output
+    assert "No semantic error" in output, output
+
+
+def test_fmutool_check_passes_the_fmi3_archive(fmu3):
+    code, errors, output = fmutool_check(fmu3)
+    assert (code, errors) == (0, []), output
+    assert "compliant with FMI-3.0" in output, output
     assert "No semantic error" in output, output
 
 
