@@ -1,6 +1,7 @@
 //! The FMI 3.0 counterpart of `lifecycle_cycles`: instantiate / initialise / step / get /
 //! serialize / deserialize / free, many times over, through the fmi3* C ABI (the one line of
-//! units/escooter_fmi3 compiled in); `tools/leakcheck` runs it under valgrind too.
+//! units/escooter_fmi3 compiled in), and a Model Exchange life beside each (events, Euler
+//! steps, partial derivatives, refused calls); `tools/leakcheck` runs it under valgrind too.
 //!
 //! `cargo run --release --example lifecycle_cycles_fmi3 -- [CYCLES=1000]`
 
@@ -137,15 +138,125 @@ unsafe fn cycle(k: usize, token: &CString) -> f64 {
     out[0] + out[1]
 }
 
+/// One life of a Model Exchange instance: Euler steps with the master's bookkeeping.
+unsafe fn me_cycle(k: usize, token: &CString) -> f64 {
+    const NX: usize = escooter::model::continuous::STATES;
+    let c = fmi3InstantiateModelExchange(
+        c"me-cycle".as_ptr(),
+        token.as_ptr(),
+        std::ptr::null(),
+        fmi3False,
+        (k % 2) as fmi3Boolean,
+        std::ptr::null_mut(),
+        Some(logger),
+    );
+    assert!(!c.is_null());
+    ok(
+        fmi3SetFloat64(c, &vr("road.length"), 1, &10.0, 1),
+        "road.length",
+    );
+    let (mut nx, mut nz) = (0, 0);
+    ok(fmi3GetNumberOfContinuousStates(c, &mut nx), "nx");
+    ok(fmi3GetNumberOfEventIndicators(c, &mut nz), "nz");
+    ok(
+        fmi3EnterInitializationMode(c, fmi3False, 0.0, 0.0, fmi3False, 0.0),
+        "enter",
+    );
+    ok(fmi3ExitInitializationMode(c), "exit");
+    let (mut a, mut b, mut d, mut e, mut g, mut next) = (0, 0, 0, 0, 0, 0.0);
+    let mut update = || {
+        ok(
+            fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut next),
+            "event update",
+        )
+    };
+    update();
+    ok(fmi3EnterContinuousTimeMode(c), "continuous time");
+    let (mut x, mut dx, mut z) = ([0.0; NX], [0.0; NX], [0.0; 2]);
+    let h = 1e-4;
+    for n in 0..30 {
+        ok(fmi3GetContinuousStates(c, x.as_mut_ptr(), nx), "states");
+        ok(
+            fmi3GetContinuousStateDerivatives(c, dx.as_mut_ptr(), nx),
+            "derivatives",
+        );
+        for (x, d) in x.iter_mut().zip(&dx) {
+            *x += h * d;
+        }
+        ok(fmi3SetTime(c, (n + 1) as f64 * h), "time");
+        ok(fmi3SetContinuousStates(c, x.as_ptr(), nx), "set states");
+        ok(
+            fmi3SetFloat64(c, &vr("road_height"), 1, &(1e-4 * n as f64), 1),
+            "input",
+        );
+        let (mut event, mut stop) = (fmi3False, fmi3False);
+        ok(
+            fmi3CompletedIntegratorStep(c, fmi3True, &mut event, &mut stop),
+            "completed",
+        );
+        ok(fmi3GetEventIndicators(c, z.as_mut_ptr(), nz), "indicators");
+        if n % 10 == 9 {
+            ok(fmi3EnterEventMode(c), "event mode");
+            update();
+            ok(fmi3EnterContinuousTimeMode(c), "continuous time");
+        }
+    }
+    let (mut jv, mut vj) = ([0.0; 2], [0.0; 2]);
+    let unknowns = [vr("der(body.vz)"), vr("der(distance)")];
+    let knowns = [vr("body.z"), vr("speed")];
+    let seed = [1.0, 1.0];
+    ok(
+        fmi3GetDirectionalDerivative(
+            c,
+            unknowns.as_ptr(),
+            2,
+            knowns.as_ptr(),
+            2,
+            seed.as_ptr(),
+            2,
+            jv.as_mut_ptr(),
+            2,
+        ),
+        "directional derivative",
+    );
+    ok(
+        fmi3GetAdjointDerivative(
+            c,
+            unknowns.as_ptr(),
+            2,
+            knowns.as_ptr(),
+            2,
+            seed.as_ptr(),
+            2,
+            vj.as_mut_ptr(),
+            2,
+        ),
+        "adjoint derivative",
+    );
+    // Refused calls allocate their messages too.
+    let mut state: fmi3FMUState = std::ptr::null_mut();
+    assert_eq!(fmi3GetFMUState(c, &mut state), fmi3Error);
+    let mut n = 0;
+    assert_eq!(fmi3GetNumberOfContinuousStates(c, &mut n), fmi3Error);
+    let mut out = 0.0;
+    ok(fmi3GetFloat64(c, &vr("feet.mtvv_z"), 1, &mut out, 1), "get");
+    ok(fmi3Terminate(c), "terminate");
+    ok(fmi3Reset(c), "reset");
+    fmi3FreeInstance(c);
+    out + jv[0] + vj[1] + z[0]
+}
+
 fn main() {
     let cycles: usize = std::env::args()
         .nth(1)
         .map_or(1000, |s| s.parse().expect("CYCLES"));
     let token = CString::new(token()).unwrap();
     let started = std::time::Instant::now();
-    let sum: f64 = (0..cycles).map(|k| unsafe { cycle(k, &token) }).sum();
+    let sum: f64 = (0..cycles)
+        .map(|k| unsafe { cycle(k, &token) + me_cycle(k, &token) })
+        .sum();
     println!(
-        "{cycles} FMI 3.0 lifecycles in {:.2} s (checksum {sum:.6})",
+        "{cycles} FMI 3.0 lifecycles (Co-Simulation and Model Exchange) in {:.2} s (checksum {sum:.6})",
         started.elapsed().as_secs_f64()
     );
 }

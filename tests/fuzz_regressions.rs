@@ -93,4 +93,17 @@ fn harnesses_run_on_simple_inputs() {
     harness::fmi3_sequence::fmi3_call_sequence(&[
         1, 0, 0, 0, 0, 0, 2, 20, 0, 10, 5, 20, 0, 10, 5, 15, 0, 18, 0, 19, 1, 0, 16, 1, 3, 4,
     ]);
+    // FMI 3.0 Model Exchange: every opcode once on a Model Exchange instance, then a life
+    // (tests/fuzz_regressions/fmi3_call_sequence/model-exchange-lifecycle).
+    let every_me_op: Vec<u8> = [224, 0]
+        .into_iter()
+        .chain((224..=234).flat_map(|op| [op, 1, 1, 1, 1]))
+        .collect();
+    harness::fmi3_sequence::fmi3_call_sequence(&every_me_op);
+    let life = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fuzz_regressions/fmi3_call_sequence/model-exchange-lifecycle"
+    ))
+    .unwrap();
+    harness::fmi3_sequence::fmi3_call_sequence(&life);
 }

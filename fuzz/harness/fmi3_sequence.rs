@@ -1,8 +1,10 @@
 //! Target `fmi3_call_sequence`: the input is a program of opcodes and arguments over the
-//! exported FMI 3.0 API of one instance (re-instantiated when the program asks). Besides not
-//! crashing, hanging or leaking, every call must return a valid status, a call the FMI 3.0
-//! state machine forbids must return fmi3Error and change nothing, and fmi3DoStep must set
-//! its output arguments whenever it accepts them.
+//! exported FMI 3.0 API of one instance, Co-Simulation or Model Exchange (re-instantiated when
+//! the program asks; the Model Exchange calls are in `fmi3_exchange`). Besides not crashing,
+//! hanging or leaking, every call must return a valid status, a call the FMI 3.0 state
+//! machine forbids for the instance's interface must return fmi3Error and change nothing, and
+//! fmi3DoStep, fmi3UpdateDiscreteStates and fmi3CompletedIntegratorStep must set their output
+//! arguments whenever they accept them.
 
 use std::ffi::{c_char, c_void, CStr, CString};
 
@@ -12,7 +14,7 @@ use escooter::fmi2::instance::Scooter;
 use escooter::fmi2::variables::VARIABLES;
 use escooter::fmi3::ffi::*;
 use escooter::fmi3::scooter::token;
-use escooter::fmi3::state_machine::{allowed, Call, State};
+use escooter::fmi3::state_machine::{allowed_in, Call, Interface, State};
 
 escooter::export_fmi3!(escooter::fmi2::instance::Scooter);
 
@@ -39,7 +41,7 @@ unsafe extern "C" fn logger(
     }
 }
 
-fn valid(status: fmi3Status) -> fmi3Status {
+pub(super) fn valid(status: fmi3Status) -> fmi3Status {
     assert!(
         [fmi3OK, fmi3Warning, fmi3Discard, fmi3Error].contains(&status),
         "status {status}"
@@ -47,23 +49,39 @@ fn valid(status: fmi3Status) -> fmi3Status {
     status
 }
 
-fn instantiate(token: &str, event_mode: u8) -> fmi3Instance {
+pub(super) fn instantiate(token: &str, event_mode: u8) -> fmi3Instance {
+    instantiate_of(Interface::CoSimulation, token, event_mode)
+}
+
+pub(super) fn instantiate_of(interface: Interface, token: &str, event_mode: u8) -> fmi3Instance {
     let t = CString::new(token).unwrap_or_default();
+    let env = std::ptr::null_mut::<c_void>();
     let c = unsafe {
-        fmi3InstantiateCoSimulation(
-            c"fuzz3".as_ptr(),
-            t.as_ptr(),
-            std::ptr::null(),
-            0,
-            1,
-            event_mode,
-            1,
-            std::ptr::null(),
-            0,
-            std::ptr::null_mut::<c_void>(),
-            Some(logger),
-            None,
-        )
+        match interface {
+            Interface::CoSimulation => fmi3InstantiateCoSimulation(
+                c"fuzz3".as_ptr(),
+                t.as_ptr(),
+                std::ptr::null(),
+                0,
+                1,
+                event_mode,
+                1,
+                std::ptr::null(),
+                0,
+                env,
+                Some(logger),
+                None,
+            ),
+            Interface::ModelExchange => fmi3InstantiateModelExchange(
+                c"fuzz3-me".as_ptr(),
+                t.as_ptr(),
+                std::ptr::null(),
+                0,
+                1,
+                env,
+                Some(logger),
+            ),
+        }
     };
     if !c.is_null() {
         let length = VARIABLES
@@ -76,10 +94,21 @@ fn instantiate(token: &str, event_mode: u8) -> fmi3Instance {
     c
 }
 
-fn state_of(c: fmi3Instance) -> State {
+pub(super) fn state_of(c: fmi3Instance) -> State {
     unsafe { guard::instance::<Scooter>(c) }
         .expect("live")
         .state()
+}
+
+pub(super) fn interface_of(c: fmi3Instance) -> Interface {
+    unsafe { guard::instance::<Scooter>(c) }
+        .expect("live")
+        .interface
+}
+
+/// True if `call` is legal for the instance `c` as it is now.
+pub(super) fn allowed(call: Call, c: fmi3Instance) -> bool {
+    allowed_in(call, interface_of(c), state_of(c))
 }
 
 fn time_of(c: fmi3Instance) -> f64 {
@@ -88,14 +117,14 @@ fn time_of(c: fmi3Instance) -> f64 {
         .time()
 }
 
-struct Machine {
-    c: fmi3Instance,
+pub(super) struct Machine {
+    pub(super) c: fmi3Instance,
     slots: [fmi3FMUState; SLOTS],
     saved: Vec<Vec<u8>>,
 }
 
 impl Machine {
-    fn vr(&self, input: &mut Input) -> u32 {
+    pub(super) fn vr(&self, input: &mut Input) -> u32 {
         let pick = input.u8() as usize;
         match VARIABLES.get(pick) {
             Some(v) => v.vr,
@@ -119,10 +148,11 @@ impl Machine {
     }
 
     /// A call checked against the state machine: forbidden means fmi3Error and no change.
-    fn checked(&self, call: Call, body: impl FnOnce() -> fmi3Status) -> fmi3Status {
+    pub(super) fn checked(&self, call: Call, body: impl FnOnce() -> fmi3Status) -> fmi3Status {
         let before = state_of(self.c);
+        let legal = allowed(call, self.c);
         let status = valid(body());
-        if !allowed(call, before) {
+        if !legal {
             assert_eq!(status, fmi3Error, "{call:?} in {before:?}");
             assert_eq!(
                 state_of(self.c),
@@ -145,7 +175,14 @@ impl Machine {
 
     fn step(&mut self, input: &mut Input) {
         let c = self.c;
-        let op = input.u8() % 24;
+        // Bytes below 224 keep the opcodes of Co-Simulation-only programs; the rest are the
+        // Model Exchange calls.
+        let byte = input.u8();
+        if byte >= 224 {
+            super::fmi3_exchange::step(self, byte - 224, input);
+            return;
+        }
+        let op = byte % 24;
         match op {
             0 => {
                 let (on, n, cat) = (input.u8(), input.below(3), input.below(CATEGORIES.len()));
@@ -201,7 +238,12 @@ impl Machine {
                 let l = [i64::from(input.i32()) << input.below(40), 2];
                 let b = [input.u8(), 1];
                 let s = [c"x".as_ptr(); 2];
-                self.checked(Call::Set, || unsafe {
+                let call = if op == 10 {
+                    Call::Set
+                } else {
+                    Call::SetDiscrete
+                };
+                self.checked(call, || unsafe {
                     match op {
                         10 => fmi3SetFloat64(c, vr, n, r.as_ptr(), nv),
                         11 => fmi3SetInt32(c, vr, n, i.as_ptr(), nv),
@@ -233,7 +275,7 @@ impl Machine {
             }
             18 => {
                 let s = self.slots[input.below(SLOTS)];
-                if allowed(Call::FmuState, state_of(c)) && !s.is_null() {
+                if allowed(Call::FmuState, c) && !s.is_null() {
                     self.saved.extend(self.serialize(s));
                 }
             }
@@ -284,11 +326,11 @@ impl Machine {
                         &mut last as *mut f64
                     },
                 );
-                let before = state_of(c);
+                let legal = allowed(Call::DoStep, c);
                 let status = self.checked(Call::DoStep, || unsafe {
                     fmi3DoStep(c, current, h, 1, pe, pt, pr, pl)
                 });
-                if allowed(Call::DoStep, before) && null > 3 {
+                if legal && null > 3 {
                     if status == fmi3OK {
                         assert_eq!(t, 0, "an accepted step never asks to terminate");
                     }
@@ -298,15 +340,15 @@ impl Machine {
                 }
             }
             21 => {
-                // The capabilities the FMU does not have: refused in every state.
-                let mut n = 0usize;
+                // The capabilities the FMU does not have: refused in every state of either
+                // interface.
                 let mut x = [0.0];
                 let status = valid(unsafe {
                     match input.below(6) {
-                        0 => fmi3EnterEventMode(c),
+                        0 => fmi3EvaluateDiscreteStates(c),
                         1 => fmi3EnterStepMode(c),
-                        2 => fmi3GetNumberOfContinuousStates(c, &mut n),
-                        3 => fmi3GetContinuousStates(c, x.as_mut_ptr(), 1),
+                        2 => fmi3GetOutputDerivatives(c, &500, 1, &1, x.as_mut_ptr(), 1),
+                        3 => fmi3GetClock(c, &500, 1, [0u8; 1].as_mut_ptr()),
                         4 => fmi3EnterConfigurationMode(c),
                         _ => fmi3GetFloat32(c, &500, 1, [0f32; 1].as_mut_ptr(), 1),
                     }
@@ -362,12 +404,14 @@ pub fn fmi3_call_sequence(data: &[u8]) {
         }
         m.step(&mut input);
     }
-    // Everything made is freed: the sanitizer reports any leak.
+    // Everything made is freed, through a Co-Simulation instance (Model Exchange has no FMU
+    // states): the sanitizer reports any leak.
+    let keeper = instantiate(token(), 0);
     for mut s in m.slots {
         if !s.is_null() {
-            unsafe { fmi3Reset(m.c) };
-            assert_eq!(unsafe { fmi3FreeFMUState(m.c, &mut s) }, fmi3OK);
+            assert_eq!(unsafe { fmi3FreeFMUState(keeper, &mut s) }, fmi3OK);
         }
     }
+    unsafe { fmi3FreeInstance(keeper) };
     unsafe { fmi3FreeInstance(m.c) };
 }

@@ -6,6 +6,7 @@
 //! asserts state what must hold whatever the input.
 #![allow(dead_code)] // each target uses one harness
 
+pub mod fmi3_exchange;
 pub mod fmi3_sequence;
 pub mod input;
 pub mod panics;
