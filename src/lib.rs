@@ -1,5 +1,5 @@
 //! escooter: ride-vibration model of an electric kick-scooter (Cano-Moreno et al., 2021),
-//! shipped as an FMI 2.0 Co-Simulation FMU and an FMI 3.0 Co-Simulation FMU.
+//! shipped as an FMI 2.0 FMU and an FMI 3.0 FMU, each with Co-Simulation and Model Exchange.
 //!
 //! Three layers, each using only the ones below it: `fmi2` (and `fmi3`) `-> model -> kernel`.
 //!
@@ -7,9 +7,10 @@
 //!   through, the state machine, and the variable table that drives modelDescription.xml,
 //!   get/set by value reference, the documentation page and the GUID. All `unsafe` of the C
 //!   ABI lives here and in [`fmi3`].
-//! - [`fmi3`]: the same models through FMI 3.0 Co-Simulation, sharing the version-neutral
-//!   pieces of [`fmi2`] (variable table, value checks, FMU states and their bytes, logger); the
-//!   scooter's FMI 3.0 library is `units/escooter_fmi3`.
+//! - [`fmi3`]: the same models through FMI 3.0 Co-Simulation and Model Exchange, sharing the
+//!   version-neutral pieces of [`fmi2`] (variable table, value checks, FMU states and their
+//!   bytes, logger, a model's Model Exchange side); the scooter's FMI 3.0 library is
+//!   `units/escooter_fmi3`.
 //! - [`model`]: the physics in pure Rust (no FFI, no `unsafe`): parameters and their limits,
 //!   the linear dynamics per tyre contact mode, its exact discretisation, the ISO 8608 road,
 //!   the ISO 2631-1 evaluation, and the step driver. It owns the state layout the kernels

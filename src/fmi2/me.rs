@@ -1,6 +1,7 @@
-//! What a model provides for FMI 2.0 Model Exchange ([`Exchange`]), beside the calls it shares
-//! with Co-Simulation ([`super::slave::Slave`]). The plumbing has checked the instance, the
-//! state machine and every array's pointer and length before these are called.
+//! What a model provides for Model Exchange ([`Exchange`]), beside the calls it shares with
+//! Co-Simulation ([`super::slave::Slave`]): FMI 2.0's, and FMI 3.0's through `crate::fmi3`,
+//! which names the calls differently but means the same by them. The plumbing has checked the
+//! instance, the state machine and every array's pointer and length before these are called.
 
 use super::ffi::fmi2EventInfo;
 use super::slave::{CallResult, Failure};
