@@ -256,7 +256,8 @@ fn main() {
         .map(|k| unsafe { cycle(k, &token) + me_cycle(k, &token) })
         .sum();
     println!(
-        "{cycles} FMI 3.0 lifecycles (Co-Simulation and Model Exchange) in {:.2} s (checksum {sum:.6})",
+        "{cycles} FMI 3.0 lifecycles (Co-Simulation and Model Exchange) in {:.2} s \
+         (checksum {sum:.6})",
         started.elapsed().as_secs_f64()
     );
 }

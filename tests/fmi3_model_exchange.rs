@@ -311,7 +311,8 @@ fn fmi3_model_exchange_matches_fmi2_model_exchange() {
         }
         let diff = max_difference(&rows3, &rows2);
         println!(
-            "FMI 3.0 ME vs FMI 2.0 ME, phi0 {:e}, lift-off {}: {} rows of {} outputs, {events3} events, max difference {diff:e}",
+            "FMI 3.0 ME vs FMI 2.0 ME, phi0 {:e}, lift-off {}: {} rows of {} outputs, \
+             {events3} events, max difference {diff:e}",
             road.phi0,
             road.liftoff,
             rows3.len(),

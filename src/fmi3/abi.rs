@@ -226,7 +226,8 @@ macro_rules! export_fmi3 {
                 SetDiscrete: fmi3SetUInt16(_v: *const fmi3UInt16, _n: usize) => "UInt16";
                 SetDiscrete: fmi3SetUInt32(_v: *const fmi3UInt32, _n: usize) => "UInt32";
                 SetDiscrete: fmi3SetUInt64(_v: *const fmi3UInt64, _n: usize) => "UInt64";
-                SetDiscrete: fmi3SetBinary(_s: *const usize, _v: *const fmi3Binary, _n: usize) => "Binary";
+                SetDiscrete: fmi3SetBinary(_s: *const usize, _v: *const fmi3Binary, _n: usize)
+                    => "Binary";
             }
 
             #[no_mangle]

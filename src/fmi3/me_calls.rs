@@ -59,7 +59,7 @@ pub unsafe fn update_discrete_states<M: Slave>(
 ) -> CallResult {
     // SAFETY: each pointer is null or writable (the caller's contract); `out` refuses null
     // and misaligned ones before anything changes.
-    let (need_update, terminate, nominals_changed, values_changed, next_defined, next_time) = unsafe {
+    let (need, stop, nominals, values, defined, next) = unsafe {
         (
             out(need_update, "discreteStatesNeedUpdate")?,
             out(terminate, "terminateSimulation")?,
@@ -71,13 +71,13 @@ pub unsafe fn update_discrete_states<M: Slave>(
     };
     let mut info = fmi2EventInfo::default();
     i.exchange()?.new_discrete_states(&mut info)?;
-    *need_update = u8::from(info.newDiscreteStatesNeeded != 0);
-    *terminate = u8::from(info.terminateSimulation != 0);
-    *nominals_changed = u8::from(info.nominalsOfContinuousStatesChanged != 0);
-    *values_changed = u8::from(info.valuesOfContinuousStatesChanged != 0);
-    *next_defined = u8::from(info.nextEventTimeDefined != 0);
+    *need = u8::from(info.newDiscreteStatesNeeded != 0);
+    *stop = u8::from(info.terminateSimulation != 0);
+    *nominals = u8::from(info.nominalsOfContinuousStatesChanged != 0);
+    *values = u8::from(info.valuesOfContinuousStatesChanged != 0);
+    *defined = u8::from(info.nextEventTimeDefined != 0);
     // Meaningless unless defined; set all the same, so that no output is left as it was.
-    *next_time = if info.nextEventTimeDefined != 0 {
+    *next = if info.nextEventTimeDefined != 0 {
         info.nextEventTime
     } else {
         0.0
