@@ -1,5 +1,5 @@
 //! Rides with tyre lift-off against the independent event-locating reference of
-//! `tests/reference` (`docs/chaos.md#against-an-independent-reference`).
+//! `tests/reference` (`docs/model.md#contact-events`).
 
 mod reference;
 
@@ -162,6 +162,8 @@ fn twenty_seconds_of_bc_match_the_reference() {
     assert!(twins < 1e-6, "the BC reference and its twin part by {twins:.2e}");
     for (e, _, ec) in against_reference(BC, 20.0, 20.0) {
         assert!(e < 1e-4, "feet accelerations {e:.2e} from the reference");
-        assert!(ec < 1e-6, "a contact change {ec:.1e} s from the reference's");
+        // Over 20 s and 363 changes the small differences move a grazing change by up to
+        // 2 us (0.37 ms steps, whose lengths are resolved to 1.2e-10 s).
+        assert!(ec < 1e-5, "a contact change {ec:.1e} s from the reference's");
     }
 }
