@@ -66,6 +66,25 @@ const OUTPUTS: &[(&str, char)] = &[
     ("road.rear", 'r'),
 ];
 
+/// The ISO 5349-1 hand-arm outputs and the daily exposure (issue #18), hashed in rides of their
+/// own so that the digests above stay those of the whole-body model.
+const HANDS: &[(&str, char)] = &[
+    ("hands.ahw_x", 'r'),
+    ("hands.ahw_z", 'r'),
+    ("hands.ahw_x_rms", 'r'),
+    ("hands.ahw_z_rms", 'r'),
+    ("hands.a_hv", 'r'),
+    ("exposure.wbv_a8", 'r'),
+    ("exposure.wbv_vdv", 'r'),
+    ("exposure.hav_a8", 'r'),
+    ("exposure.wbv_zone", 'i'),
+    ("exposure.hav_zone", 'i'),
+    ("exposure.wbv_time_to_action", 'r'),
+    ("exposure.wbv_time_to_limit", 'r'),
+    ("exposure.hav_time_to_action", 'r'),
+    ("exposure.hav_time_to_limit", 'r'),
+];
+
 /// Outputs that follow from the inputs' kinematics alone: the distance and the road under the
 /// wheels, not the scooter's motion.
 const KINEMATIC: &[(&str, char)] = &[("distance", 'r'), ("road.front", 'r'), ("road.rear", 'r')];
@@ -229,4 +248,44 @@ fn non_default_parameters_bc_road_10_s_at_5_ms() {
         digest,
         "cd80e66ce9d77bd33debba63715923a030ca0f153362907cad6b4abafda515c1"
     );
+}
+
+/// The hand-arm chain and the daily exposure over the rides above, read at every
+/// communication point (the chain runs from its record at every read) and, for the first
+/// two, only at the end (the record run when full).
+#[test]
+fn hand_arm_outputs_in_the_golden_rides() {
+    let mut digests = Vec::new();
+    let f = Fmu::new("golden_hands_ab");
+    digests.push(ride_hashing(&f, HANDS, 1e-3, 20_000, |_, _| {}));
+    let f = Fmu::new("golden_hands_ab_end");
+    digests.push(ride_hashing(&f, HANDS, 20.0, 1, |_, _| {}));
+    let f = Fmu::new("golden_hands_cd");
+    set(&f, "road.phi0", 32e-6);
+    assert_eq!(f.set_boolean("tire.liftoff", true), fmi2OK);
+    digests.push(ride_hashing(&f, HANDS, 0.37e-3, 27_027, |_, _| {}));
+    let f = Fmu::new("golden_hands_cd_end");
+    set(&f, "road.phi0", 32e-6);
+    assert_eq!(f.set_boolean("tire.liftoff", true), fmi2OK);
+    digests.push(ride_hashing(&f, HANDS, 10.0, 1, |_, _| {}));
+    let f = Fmu::new("golden_hands_external");
+    set(&f, "road.phi0", 0.0);
+    digests.push(ride_hashing(&f, HANDS, 5e-3, 2_000, bumps_at_varying_speed));
+    let f = Fmu::new("golden_hands_params");
+    set(&f, "road.phi0", 8e-6);
+    set(&f, "hands.x", 0.5);
+    set(&f, "hands.z", 1.1);
+    set(&f, "tire.k", 2.0e5);
+    set(&f, "solver.step", 1e-3);
+    assert_eq!(f.set_integer("road.seed", 7), fmi2OK);
+    digests.push(ride_hashing(&f, HANDS, 5e-3, 2_000, |_, _| {}));
+    let want: [&str; 6] = [
+        "ac21b0d06d4be4bd957698636d75783363ba1865f1d6076314711be2e50a8619",
+        "1038d606a79d6c012c6603727d5fee853eea4dc0063c8db86f82ea848774102b",
+        "1a2b1d588d0e8107781d7c866f679eadc73a8630c719198bccb47c532f24095d",
+        "d6182e971b0986069361d5127beea0ea28db9261ebf42c9dd81e7204ca4c56f7",
+        "52deb59217dedcf90155318b7202d8dac7b795ca84be564f1b52f8ebd6fe01b4",
+        "4982df7aef6aaf016b005a0f72c712887754731f342f099cde21c48525cf1181",
+    ];
+    assert_eq!(digests, want);
 }
