@@ -280,12 +280,12 @@ fn hand_arm_outputs_in_the_golden_rides() {
     assert_eq!(f.set_integer("road.seed", 7), fmi2OK);
     digests.push(ride_hashing(&f, HANDS, 5e-3, 2_000, |_, _| {}));
     let want: [&str; 6] = [
-        "ac21b0d06d4be4bd957698636d75783363ba1865f1d6076314711be2e50a8619",
-        "1038d606a79d6c012c6603727d5fee853eea4dc0063c8db86f82ea848774102b",
-        "1a2b1d588d0e8107781d7c866f679eadc73a8630c719198bccb47c532f24095d",
-        "d6182e971b0986069361d5127beea0ea28db9261ebf42c9dd81e7204ca4c56f7",
-        "52deb59217dedcf90155318b7202d8dac7b795ca84be564f1b52f8ebd6fe01b4",
-        "4982df7aef6aaf016b005a0f72c712887754731f342f099cde21c48525cf1181",
+        "2f383b4433629bd9a96640baa6051766ffb9fc538e8cb387e9e94b7e4e61b909",
+        "fa4f4e530a0eeab615ae093c194976086cc60cdcbeb08d16cff968f7c33b1c51",
+        "45d0aec96f2f48bd6d2b8813691f6d276129d8841ca407c6bf2b9ddc0719593c",
+        "0f186f9b59192399fed287d5f091f58e72d2bdaf4b5824cb375c55c1e8e6b0ad",
+        "8f7a43a64a1722e4e95e795c5ace082fb51fe66936cb10229ab0c07c24ecfe94",
+        "d8d1a747474a3b6524416451c9c2d4ee876665a1b733f62e1443715edf9cf521",
     ];
     assert_eq!(digests, want);
 }

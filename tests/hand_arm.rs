@@ -211,12 +211,11 @@ fn exposure_outputs_follow_their_formulas() {
     assert_eq!(still.hav_time_to_limit, NEVER);
 }
 
-/// The hand-arm chain runs from its record when read or when the record is full: reading at
+/// The hand-arm chain steps with the ride and its outputs are computed when read: reading at
 /// every communication point, only at the end, or through a saved and restored state gives the
 /// same bits, on a rough road with lift-off (bisected pieces) and off-grid steps.
 #[test]
 fn hand_results_do_not_depend_on_when_they_are_read() {
-    use escooter::model::hand_arm::RECORD;
     use escooter::model::snapshot::{Decoder, Encoder};
     let mut p = Params::default();
     p.road.phi0 = 128e-6; // DE: lift-off
@@ -224,7 +223,7 @@ fn hand_results_do_not_depend_on_when_they_are_read() {
         speed: 20.0 / 3.6,
         ..Inputs::default()
     };
-    let steps = 4 * RECORD + 37;
+    let steps = 4 * 1024 + 37;
     let dt = 0.37e-3 * 5.0; // off the 2 ms grid
     let mut every = Simulator::new(&p, inputs, 0.0).unwrap();
     let mut end = Simulator::new(&p, inputs, 0.0).unwrap();

@@ -17,12 +17,48 @@ use super::{Isa, Lanes, LANES};
 /// transition is block diagonal with 2x2 blocks: lane `i` sees itself (`self_diag`) and its
 /// section partner `i ^ 1` (`self_pair`) only.
 #[derive(Clone, Debug)]
-struct BlockStep<const M: usize, const U: usize> {
-    from_lead: [Lanes; M],
-    from_input: [Lanes; U],
-    self_diag: Lanes,
-    self_pair: Lanes,
-    constant: Lanes,
+struct BlockStep<const M: usize, const U: usize, const N: usize = LANES> {
+    from_lead: [[f64; N]; M],
+    from_input: [[f64; N]; U],
+    self_diag: [f64; N],
+    self_pair: [f64; N],
+    constant: [f64; N],
+}
+
+impl<const M: usize, const U: usize, const N: usize> BlockStep<M, U, N> {
+    /// The rows `rows` of a dense discretisation at lanes `at..at + rows.len` (the others
+    /// left as they are); `own`: with the block's own 2x2 sections.
+    fn fill(&mut self, d: &impl Dense, rows: Rows, at: usize, own: bool) {
+        assert!(at + rows.len <= N, "blocks fit the layout");
+        assert!(
+            !own || (rows.len.is_multiple_of(2) && at.is_multiple_of(2)),
+            "trailing blocks are made of 2-state sections"
+        );
+        for i in 0..rows.len {
+            let (r, lane) = (rows.start + i, at + i);
+            for c in 0..M {
+                self.from_lead[c][lane] = d.phi(r, c);
+            }
+            if own {
+                self.self_diag[lane] = d.phi(r, r);
+                self.self_pair[lane] = d.phi(r, rows.start + (i ^ 1));
+            }
+            for j in 0..U {
+                self.from_input[j][lane] = d.g(r, j);
+            }
+            self.constant[lane] = d.gc(r);
+        }
+    }
+
+    fn zero() -> Self {
+        BlockStep {
+            from_lead: [[0.0; N]; M],
+            from_input: [[0.0; N]; U],
+            self_diag: [0.0; N],
+            self_pair: [0.0; N],
+            constant: [0.0; N],
+        }
+    }
 }
 
 /// Where a block's rows are in the caller's dense matrices: first row and number of rows.
@@ -62,32 +98,8 @@ impl<const M: usize, const U: usize, const B: usize, const P: usize> StepMatrice
     pub fn new(d: &impl Dense, blocks: &[Rows; B]) -> Self {
         let () = Self::LAYOUT;
         let block = |rows: Rows, own: bool| {
-            assert!(rows.len <= LANES, "blocks fit the padded layout");
-            assert!(
-                !own || rows.len.is_multiple_of(2),
-                "trailing blocks are made of 2-state sections"
-            );
-            let mut f = BlockStep {
-                from_lead: [[0.0; LANES]; M],
-                from_input: [[0.0; LANES]; U],
-                self_diag: [0.0; LANES],
-                self_pair: [0.0; LANES],
-                constant: [0.0; LANES],
-            };
-            for i in 0..rows.len {
-                let r = rows.start + i;
-                for c in 0..M {
-                    f.from_lead[c][i] = d.phi(r, c);
-                }
-                if own {
-                    f.self_diag[i] = d.phi(r, r);
-                    f.self_pair[i] = d.phi(r, rows.start + (i ^ 1));
-                }
-                for j in 0..U {
-                    f.from_input[j][i] = d.g(r, j);
-                }
-                f.constant[i] = d.gc(r);
-            }
+            let mut f = BlockStep::zero();
+            f.fill(d, rows, 0, own);
             f
         };
         StepMatrices {
@@ -119,6 +131,37 @@ impl<const M: usize, const U: usize, const B: usize, const P: usize> StepMatrice
         }
         #[cfg(not(target_arch = "x86_64"))]
         apply_body(self, x, u, out);
+    }
+
+    /// [`StepMatrices::apply`], and `packed` applied to the leading block of `x` as
+    /// [`PackedBlocks::apply`] does (`packed_x` to `packed_out`), in one go: each gives the same
+    /// bits as alone, and the inputs are loaded once for both.
+    #[inline(always)]
+    pub fn apply_with<const T: usize>(
+        &self,
+        packed: &PackedBlocks<M, U, T>,
+        x: &[f64; P],
+        u: &[f64; U],
+        out: &mut [f64; P],
+        packed_x: &[f64; T],
+        packed_out: &mut [f64; T],
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        match self.isa {
+            // SAFETY: as in `apply` (every build of `packed` gives the same bits).
+            Isa::Avx2 => unsafe { apply_with_avx2(self, packed, x, u, out, packed_x, packed_out) },
+            Isa::Portable => {
+                apply_portable(self, x, u, out);
+                let xm: &[f64; M] = x[..M].try_into().expect("leading block");
+                packed_portable(packed, xm, packed_x, u, packed_out);
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            apply_body(self, x, u, out);
+            let xm: &[f64; M] = x[..M].try_into().expect("leading block");
+            packed_body(packed, xm, packed_x, u, packed_out);
+        }
     }
 
     /// The trailing blocks' rows of [`StepMatrices::apply`] alone, with the same bits: for a
@@ -163,6 +206,32 @@ unsafe fn apply_avx2<const M: usize, const U: usize, const B: usize, const P: us
     out: &mut [f64; P],
 ) {
     apply_body(m, x, u, out)
+}
+
+/// [`StepMatrices::apply_with`] compiled for 256-bit vectors.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn apply_with_avx2<
+    const M: usize,
+    const U: usize,
+    const B: usize,
+    const P: usize,
+    const T: usize,
+>(
+    m: &StepMatrices<M, U, B, P>,
+    packed: &PackedBlocks<M, U, T>,
+    x: &[f64; P],
+    u: &[f64; U],
+    out: &mut [f64; P],
+    packed_x: &[f64; T],
+    packed_out: &mut [f64; T],
+) {
+    apply_body(m, x, u, out);
+    let xm: &[f64; M] = x[..M].try_into().expect("leading block");
+    packed_body(packed, xm, packed_x, u, packed_out);
 }
 
 /// [`lead_body`] compiled for 256-bit vectors.
@@ -262,24 +331,24 @@ fn blocks_body<const M: usize, const U: usize, const B: usize, const P: usize>(
 /// One block's new values, summed in three independent parts (leading block with the
 /// constant, the inputs, the block's own states) added at the end: short dependency chains.
 #[inline(always)]
-fn block_rows<const M: usize, const U: usize>(
-    f: &BlockStep<M, U>,
+fn block_rows<const M: usize, const U: usize, const N: usize>(
+    f: &BlockStep<M, U, N>,
     xm: &[f64; M],
-    own: Option<&Lanes>,
+    own: Option<&[f64; N]>,
     u: &[f64; U],
-) -> Lanes {
+) -> [f64; N] {
     let mut from_lead = f.constant;
-    let mut from_input = [0.0; LANES];
+    let mut from_input = [0.0; N];
     for (col, &xc) in f.from_lead.iter().zip(xm) {
         axpy(&mut from_lead, col, xc);
     }
     for (col, &uj) in f.from_input.iter().zip(u) {
         axpy(&mut from_input, col, uj);
     }
-    let mut sum = [0.0; LANES];
+    let mut sum = [0.0; N];
     if let Some(own) = own {
         // Each 2-state section: itself and its partner lane.
-        let partner: Lanes = std::array::from_fn(|i| own[i ^ 1]);
+        let partner: [f64; N] = std::array::from_fn(|i| own[i ^ 1]);
         for (i, s) in sum.iter_mut().enumerate() {
             *s = f.self_diag[i].mul_add(own[i], f.self_pair[i] * partner[i]);
         }
@@ -288,6 +357,113 @@ fn block_rows<const M: usize, const U: usize>(
         *s += a + b;
     }
     sum
+}
+
+/// The trailing blocks of a block lower triangular step packed side by side, without padding:
+/// `T` lanes holding the blocks' rows one after the other (each block a whole number of 2-state
+/// sections). For a chain driven by a leading block computed elsewhere, whose blocks would fill
+/// few of the [`LANES`] of a padded layout: it touches fewer vectors, and sums each lane in one
+/// chain of fused multiply-adds (fewer registers; the same bits in every build).
+#[derive(Clone, Debug)]
+pub struct PackedBlocks<const M: usize, const U: usize, const T: usize> {
+    rows: BlockStep<M, U, T>,
+    isa: Isa,
+}
+
+impl<const M: usize, const U: usize, const T: usize> PackedBlocks<M, U, T> {
+    const LAYOUT: () = assert!(T.is_multiple_of(4), "whole 256-bit vectors");
+
+    /// The packed layout of the trailing blocks `blocks` of a dense discretisation, in that
+    /// order from lane 0 (lanes after the last block stay zero).
+    pub fn new(d: &impl Dense, blocks: &[Rows]) -> Self {
+        let () = Self::LAYOUT;
+        let mut rows = BlockStep::zero();
+        let mut at = 0;
+        for b in blocks {
+            rows.fill(d, *b, at, true);
+            at += b.len;
+        }
+        PackedBlocks {
+            rows,
+            isa: Isa::detect(),
+        }
+    }
+
+    /// The same matrices applied with the vector instructions of `isa` (which the CPU must
+    /// have: see [`Isa::is_available`]).
+    pub fn with_isa(mut self, isa: Isa) -> Self {
+        assert!(isa.is_available(), "{isa:?} is not available");
+        self.isa = isa;
+        self
+    }
+
+    /// The blocks' new values `out` from the leading block `xm`, their own values `own` and the
+    /// inputs `u`.
+    #[inline(always)]
+    pub fn apply(&self, xm: &[f64; M], own: &[f64; T], u: &[f64; U], out: &mut [f64; T]) {
+        #[cfg(target_arch = "x86_64")]
+        match self.isa {
+            // SAFETY: `isa` is `Isa::detect()` or was checked by `with_isa`: the CPU has
+            // AVX2 and FMA.
+            Isa::Avx2 => unsafe { packed_avx2(self, xm, own, u, out) },
+            Isa::Portable => packed_portable(self, xm, own, u, out),
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        packed_body(self, xm, own, u, out);
+    }
+}
+
+/// [`packed_body`] compiled for 256-bit vectors.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn packed_avx2<const M: usize, const U: usize, const T: usize>(
+    p: &PackedBlocks<M, U, T>,
+    xm: &[f64; M],
+    own: &[f64; T],
+    u: &[f64; U],
+    out: &mut [f64; T],
+) {
+    packed_body(p, xm, own, u, out)
+}
+
+/// The portable build of [`PackedBlocks::apply`].
+#[inline(never)]
+fn packed_portable<const M: usize, const U: usize, const T: usize>(
+    p: &PackedBlocks<M, U, T>,
+    xm: &[f64; M],
+    own: &[f64; T],
+    u: &[f64; U],
+    out: &mut [f64; T],
+) {
+    packed_body(p, xm, own, u, out)
+}
+
+#[inline(always)]
+fn packed_body<const M: usize, const U: usize, const T: usize>(
+    p: &PackedBlocks<M, U, T>,
+    xm: &[f64; M],
+    own: &[f64; T],
+    u: &[f64; U],
+    out: &mut [f64; T],
+) {
+    // One sum per lane: the constant, the leading block, the inputs, then the lane's own
+    // section (the last two on the path from one step to the next).
+    let f = &p.rows;
+    let mut sum = f.constant;
+    for (col, &xc) in f.from_lead.iter().zip(xm) {
+        axpy(&mut sum, col, xc);
+    }
+    for (col, &uj) in f.from_input.iter().zip(u) {
+        axpy(&mut sum, col, uj);
+    }
+    let partner: [f64; T] = std::array::from_fn(|i| own[i ^ 1]);
+    for (i, s) in sum.iter_mut().enumerate() {
+        *s = f.self_pair[i].mul_add(partner[i], f.self_diag[i].mul_add(own[i], *s));
+    }
+    *out = sum;
 }
 
 /// `acc += col * x` with one rounding per element (a fused multiply-add, the same bits on every

@@ -82,6 +82,93 @@ fn of_body<const W: usize, const B: usize, const P: usize>(
     total
 }
 
+/// Linear outputs of trailing blocks packed side by side without padding (see
+/// [`super::step_matrices::PackedBlocks`]): `T` lanes, a multiple of four. Each output is
+/// summed in four partial sums (lane `i` into `i % 4`: one 256-bit vector), added pairwise at
+/// the end, in every build.
+#[derive(Clone, Debug)]
+pub struct PackedOutputs<const W: usize, const T: usize> {
+    /// Per output, the weight of every lane.
+    weights: [[f64; T]; W],
+    isa: Isa,
+}
+
+impl<const W: usize, const T: usize> PackedOutputs<W, T> {
+    const LAYOUT: () = assert!(T.is_multiple_of(4), "whole 256-bit vectors");
+
+    /// Outputs with `weights[w][i]` the weight of lane `i` in output `w`.
+    pub fn new(weights: [[f64; T]; W]) -> Self {
+        let () = Self::LAYOUT;
+        PackedOutputs {
+            weights,
+            isa: Isa::detect(),
+        }
+    }
+
+    /// The same weights applied with the vector instructions of `isa` (which the CPU must
+    /// have: see [`Isa::is_available`]).
+    pub fn with_isa(mut self, isa: Isa) -> Self {
+        assert!(isa.is_available(), "{isa:?} is not available");
+        self.isa = isa;
+        self
+    }
+
+    /// The outputs of a packed state.
+    #[inline]
+    pub fn of(&self, x: &[f64; T]) -> [f64; W] {
+        #[cfg(target_arch = "x86_64")]
+        match self.isa {
+            // SAFETY: `isa` is `Isa::detect()` or was checked by `with_isa`: the CPU has
+            // AVX2 and FMA.
+            Isa::Avx2 => return unsafe { packed_avx2(self, x) },
+            Isa::Portable => {}
+        }
+        packed_body(self, x)
+    }
+}
+
+/// [`packed_body`] in 256-bit vectors: one vector of partial sums per output (written out: the
+/// compiler's own vectorisation runs across the outputs instead, which costs shuffles).
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn packed_avx2<const W: usize, const T: usize>(
+    w: &PackedOutputs<W, T>,
+    x: &[f64; T],
+) -> [f64; W] {
+    use std::arch::x86_64::*;
+    let mut parts = [_mm256_setzero_pd(); W];
+    for (k, v) in x.chunks_exact(4).enumerate() {
+        // SAFETY: `v` and each weights' `4 * k..4 * k + 4` are four values in bounds.
+        let v = unsafe { _mm256_loadu_pd(v.as_ptr()) };
+        for (part, weights) in parts.iter_mut().zip(&w.weights) {
+            let c = unsafe { _mm256_loadu_pd(weights[4 * k..4 * k + 4].as_ptr()) };
+            *part = _mm256_fmadd_pd(c, v, *part);
+        }
+    }
+    parts.map(|p| {
+        // (p0 + p2) + (p1 + p3)
+        let s = _mm_add_pd(_mm256_castpd256_pd128(p), _mm256_extractf128_pd::<1>(p));
+        _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)))
+    })
+}
+
+/// Four partial sums per output, lane `i` into `i % 4`, added pairwise.
+#[inline(always)]
+fn packed_body<const W: usize, const T: usize>(w: &PackedOutputs<W, T>, x: &[f64; T]) -> [f64; W] {
+    w.weights.map(|weights| {
+        let mut part = [0.0; 4];
+        for (c, v) in weights.chunks_exact(4).zip(x.chunks_exact(4)) {
+            for ((p, c), v) in part.iter_mut().zip(c).zip(v) {
+                *p = c.mul_add(*v, *p);
+            }
+        }
+        (part[0] + part[2]) + (part[1] + part[3])
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,26 +3,27 @@
 //! metrics on the internal grid.
 //!
 //! The chain sees the mechanics but the mechanics never see it, so it is kept out of the main
-//! coupled state: its own exact discretisation (the mechanics with the two `Wh` filters after
-//! them, [`coupled_with`]) is applied to what drove each internal piece of the ride, recorded
-//! as the ride goes (the mechanical state at the piece start, the road's Hermite vector, the
-//! contact mode and the length). The recorded pieces are run through the chain in order when a
-//! hand-arm output is read or when the record is full. Each piece gets the same arithmetic
-//! whenever it is run, so the results never depend on when they are read (tested), and a
-//! master that reads no hand-arm output pays only for the record.
+//! coupled state and its discretisation: its own exact discretisation (the mechanics with the
+//! two `Wh` filters after them, [`coupled_with`]) gives the filters' rows, which the step cache
+//! holds beside the main step's matrices ([`HandStep`], made with them) and which each accepted
+//! piece applies to the mechanical state at its start, right after the main step: the filters
+//! advance with the ride like the ISO 2631-1 ones, the r.m.s. integrals are updated on the grid,
+//! and the outputs are computed when read.
 
 use std::collections::HashMap;
 
-use super::discretize::{discretize, discretize_ladder};
+use super::discretize::{discretize, discretize_ladder, downstream_ladder};
 use super::dynamics::{
-    coupled_accel_column_with, coupled_with, ContactMode, FilterInput, LinearSystem, MECH,
+    coupled_accel_column_with, coupled_with, ContactMode, FilterInput, LinearSystem, Mechanics,
+    MECH,
 };
 use super::iso2631::total_value;
-use super::layout::HERMITE;
+use super::layout::{Padded, StepMatrices, HERMITE};
 use super::outputs::HandsIso;
+use super::params::Params;
 use super::plant::Plant;
 use super::snapshot::{Decoder, Encoder};
-use super::step_cache::{PARTS, TICKS};
+use super::step_cache::TICKS;
 use super::vehicle_accel::{AccelDiscrete, FilterStep, WD_ORDER};
 use super::weighting::{state_space, StateSpace, Weighting};
 use crate::kernel::{step_matrices, weighted, LANES};
@@ -38,8 +39,10 @@ pub const FILTERS: [(Weighting, FilterInput); BLOCKS] = [
 
 /// Filter blocks of the chain.
 const BLOCKS: usize = 2;
-/// Length of the chain's padded state: the mechanics, then each filter, [`LANES`] values each.
-const PADDED: usize = LANES * (1 + BLOCKS);
+/// States of each `Wh` filter.
+const ORDER: usize = 6;
+/// The chain's state: the two filters side by side (three 256-bit vectors).
+pub const STATES: usize = BLOCKS * ORDER;
 /// The weighted channels: handlebar z, then x.
 const CHANNELS: usize = 2;
 /// Index of the vertical channel.
@@ -47,34 +50,21 @@ const Z: usize = 0;
 /// Index of the longitudinal channel.
 const X: usize = 1;
 
-type Padded = [f64; PADDED];
-type Matrices = step_matrices::StepMatrices<MECH, HERMITE, BLOCKS, PADDED>;
-type Weights = weighted::WeightedOutputs<CHANNELS, BLOCKS, PADDED>;
+type Packed = [f64; STATES];
+/// Values of the input chain of the discretisation's augmented matrix (four levels of the two
+/// road inputs, their rates and the constant: `discretize`).
+const INPUT_CHAIN: usize = 4 * (2 * 2 + 1);
+/// The chain's rows of one step, in its packed layout.
+pub type HandStep = step_matrices::PackedBlocks<MECH, HERMITE, STATES>;
+type Weights = weighted::PackedOutputs<CHANNELS, STATES>;
 
-/// Pieces recorded before they are run through the chain (128 bytes each): 1024 internal steps,
-/// about 2 s of ride at the default step.
-pub const RECORD: usize = 1024;
-
-/// Step matrices held at once; beyond, the cache starts again (matrices are functions of the
-/// mode and length alone, so recomputing one gives the same bits).
+/// Step lengths whose vehicle-acceleration part is held at once (rides at varying speed);
+/// beyond, the map starts again (a function of the mode and length alone: the same bits).
 const CACHE: usize = 4096;
 
-/// What drove one internal piece, and whether a grid point ends it.
-#[derive(Clone, Copy, Debug)]
-struct Drive {
-    mech: [f64; MECH],
-    hermite: [f64; HERMITE],
-    /// Length [s]; 0 for a grid point reached without a step.
-    len: f64,
-    /// The vehicle's acceleration over the piece [m/s2] (`docs/model.md#varying-speed`).
-    accel: f64,
-    mode: ContactMode,
-    grid: bool,
-}
-
 /// The chain's continuous systems, one per contact mode, and where its filters sit.
-#[derive(Debug)]
-struct ChainPlant {
+#[derive(Clone, Debug)]
+pub struct ChainPlant {
     systems: [LinearSystem; ContactMode::COUNT],
     rows: [step_matrices::Rows; BLOCKS],
     step: f64,
@@ -85,19 +75,21 @@ struct ChainPlant {
 }
 
 impl ChainPlant {
-    fn new(plant: &Plant) -> Self {
+    /// The chain of the mechanics `mech` with the parameters `params`.
+    pub fn new(mech: &Mechanics, params: &Params) -> Self {
         let mut start = MECH;
         let rows = FILTERS.map(|(w, _)| {
             let len = state_space(w).order();
+            assert_eq!(len, ORDER, "order of Wh");
             let rows = step_matrices::Rows { start, len };
             start += len;
             rows
         });
         ChainPlant {
-            systems: ContactMode::ALL.map(|m| coupled_with(&plant.mech, m, &FILTERS)),
+            systems: ContactMode::ALL.map(|m| coupled_with(mech, m, &FILTERS)),
             rows,
-            step: plant.params.step,
-            accel_column: coupled_accel_column_with(&plant.mech, &FILTERS),
+            step: params.step,
+            accel_column: coupled_accel_column_with(mech, &FILTERS),
             wh: state_space(Weighting::Wh),
         }
     }
@@ -111,10 +103,11 @@ impl ChainPlant {
             &self.wh,
             h,
         );
-        let mut blocks = [0.0; PADDED];
-        for (b, r) in self.rows.iter().enumerate() {
-            let at = LANES * (1 + b);
+        let mut blocks = [0.0; STATES];
+        let mut at = 0;
+        for r in &self.rows {
             blocks[at..at + r.len].copy_from_slice(&d.coupled.as_slice()[r.start..r.start + r.len]);
+            at += r.len;
         }
         ChainAccel {
             blocks,
@@ -122,35 +115,49 @@ impl ChainPlant {
         }
     }
 
-    /// Matrices of a step of `key` ticks: the internal step and its halvings from one ladder
-    /// (as in the main step cache), any other length on its own.
-    fn matrices(&self, mode: ContactMode, key: u64) -> Vec<(u64, Matrices)> {
+    /// The chain's rows of the internal step `h` in `mode` and of its halvings, `h, h/2, ...,
+    /// h/2^levels`, from the main step cache's ladder of the same lengths: `main[d]` the
+    /// exponential of the main coupled system's augmented matrix over `h/2^d`
+    /// ([`discretize_ladder_exp`], `main_n` states), whose mechanics are the chain's
+    /// ([`downstream_ladder`]; a ladder of its own if the step is too long for it).
+    pub fn ladder(
+        &self,
+        mode: ContactMode,
+        h: f64,
+        levels: u32,
+        main: &[nalgebra::DMatrix<f64>],
+        main_n: usize,
+    ) -> Vec<HandStep> {
         let s = &self.systems[mode.index()];
-        let levels = PARTS.trailing_zeros();
-        let full = TICKS as u64;
-        if key.is_power_of_two() && key <= full && key >= full >> levels {
-            let ladder = discretize_ladder(&s.a, &s.b, &s.bd, &s.bc, self.step, levels);
-            return (0..=levels)
-                .zip(ladder)
-                .map(|(d, m)| (full >> d, Matrices::new(&m, &self.rows)))
-                .collect();
+        let rows = downstream_ladder::<STATES, { MECH + INPUT_CHAIN }>(
+            &s.a, &s.b, &s.bd, &s.bc, MECH, h, levels, main, main_n,
+        );
+        match rows {
+            Some(rows) => rows.iter().map(|d| HandStep::new(d, &self.rows)).collect(),
+            None => discretize_ladder(&s.a, &s.b, &s.bd, &s.bc, h, levels)
+                .iter()
+                .map(|d| HandStep::new(d, &self.rows))
+                .collect(),
         }
-        let h = key as f64 / TICKS * self.step;
-        let d = discretize(&s.a, &s.b, &s.bd, &s.bc, h);
-        vec![(key, Matrices::new(&d, &self.rows))]
+    }
+
+    /// The chain's rows of a step of length `h` in `mode`.
+    pub fn step(&self, mode: ContactMode, h: f64) -> HandStep {
+        let s = &self.systems[mode.index()];
+        HandStep::new(&discretize(&s.a, &s.b, &s.bd, &s.bc, h), &self.rows)
     }
 }
 
-/// The weights of the two filters' outputs in the handlebar z and x channels.
+/// The weights of the two filters' outputs in the handlebar z and x channels, per lane.
 fn weights(plant: &Plant) -> Weights {
     let p = &plant.params;
     let channel = [[1.0, p.hands.x - p.x_cg], [0.0, -(p.hands.z - p.z_cg)]];
-    let mut rows = [[[0.0; CHANNELS]; LANES]; BLOCKS];
+    let mut rows = [[0.0; STATES]; CHANNELS];
     for (b, (w, _)) in FILTERS.iter().enumerate() {
         let c = state_space(*w).c;
         for (i, &c) in c.iter().enumerate() {
             for (ch, weights) in channel.iter().enumerate() {
-                rows[b][i][ch] = weights[b] * c;
+                rows[ch][b * ORDER + i] = weights[b] * c;
             }
         }
     }
@@ -161,77 +168,27 @@ fn weights(plant: &Plant) -> Weights {
 /// of `a` itself.
 #[derive(Clone, Debug)]
 struct ChainAccel {
-    blocks: Padded,
+    blocks: Packed,
     filter: FilterStep,
 }
 
-/// The chain's step matrices: the internal step in every mode at hand, other lengths by key.
-#[derive(Clone, Debug, Default)]
-struct ChainCache {
-    full: [Option<Box<Matrices>>; ContactMode::COUNT],
-    other: HashMap<(ContactMode, u64), Box<Matrices>>,
-    accel: HashMap<(ContactMode, u64), Box<ChainAccel>>,
-}
-
-impl ChainCache {
-    /// Matrices of a step of `key` ticks in `mode`.
-    #[inline(always)]
-    fn get(&mut self, chain: &ChainPlant, mode: ContactMode, key: u64) -> &Matrices {
-        if key == TICKS as u64 && self.full[mode.index()].is_some() {
-            return self.full[mode.index()].as_deref().expect("checked");
-        }
-        self.get_slow(chain, mode, key)
-    }
-
-    #[inline(never)]
-    fn get_slow(&mut self, chain: &ChainPlant, mode: ContactMode, key: u64) -> &Matrices {
-        if !self.other.contains_key(&(mode, key)) {
-            if self.other.len() >= CACHE {
-                self.other.clear();
-            }
-            for (k, m) in chain.matrices(mode, key) {
-                if k == TICKS as u64 {
-                    self.full[mode.index()] = Some(Box::new(m.clone()));
-                }
-                self.other.insert((mode, k), Box::new(m));
-            }
-        }
-        &self.other[&(mode, key)]
-    }
-
-    /// The vehicle acceleration's part of a step of `key` ticks in `mode` (rides at varying
-    /// speed only).
-    #[inline(never)]
-    fn accel(&mut self, chain: &ChainPlant, mode: ContactMode, key: u64) -> &ChainAccel {
-        if self.accel.len() >= CACHE && !self.accel.contains_key(&(mode, key)) {
-            self.accel.clear();
-        }
-        self.accel
-            .entry((mode, key))
-            .or_insert_with(|| Box::new(chain.accel(mode, key)))
-    }
-}
-
-/// The hand-arm chain of one ride: its state and metrics as far as the pieces run so far, and
-/// the record of the pieces since.
+/// The hand-arm chain of one ride: its state and metrics.
 #[derive(Clone, Debug)]
 pub struct HandChain {
-    /// Made when the first piece is run.
-    plant: Option<std::sync::Arc<ChainPlant>>,
-    cache: ChainCache,
     weights: Weights,
-    /// The chain's state in the kernel's layout (the mechanics part is the piece's start).
-    x: Box<Padded>,
-    next: Box<Padded>,
+    /// The filters' states.
+    x: Box<Packed>,
+    /// Where a step writes the filters' next states; swapped with `x` (pointers only).
+    next: Box<Packed>,
     rms: Rms,
     /// State of `Wh` of the vehicle acceleration, and whether it is not zero.
     accel_filter: [f64; WD_ORDER],
     accel_active: bool,
     /// Output row of `Wh`.
     wh_c: [f64; WD_ORDER],
-    record: Vec<Drive>,
-    /// The last recorded piece belongs to the internal step in progress.
-    open: bool,
+    /// The vehicle acceleration's part of a step, by mode and length in ticks (rides at
+    /// varying speed only).
+    accel_steps: HashMap<(ContactMode, u64), Box<ChainAccel>>,
 }
 
 impl HandChain {
@@ -240,130 +197,78 @@ impl HandChain {
         let mut rms = Rms::new(plant.params.step);
         rms.push([0.0; CHANNELS]);
         HandChain {
-            plant: None,
-            cache: ChainCache::default(),
             weights: weights(plant),
-            x: Box::new([0.0; PADDED]),
-            next: Box::new([0.0; PADDED]),
+            x: Box::new([0.0; STATES]),
+            next: Box::new([0.0; STATES]),
             rms,
             accel_filter: [0.0; WD_ORDER],
             accel_active: false,
             wh_c: std::array::from_fn(|i| state_space(Weighting::Wh).c[i]),
-            record: Vec::with_capacity(RECORD),
-            open: false,
+            accel_steps: HashMap::new(),
         }
     }
 
-    /// Records a piece of length `len` in `mode` from the mechanical state `mech` with the road
-    /// `hermite`; runs the record through the chain first if it is full.
+    /// The coupled state's step `main` from `x` to `next`, and the filters' states after the
+    /// same piece with the rows `step`, from the mechanical state at its start and the road
+    /// `hermite` (taken by [`HandChain::accept`]).
     #[inline(always)]
-    pub fn record(
+    pub fn step(
         &mut self,
-        plant: &Plant,
-        mech: &[f64],
+        main: &StepMatrices,
+        step: &HandStep,
+        x: &Padded,
         hermite: &[f64; HERMITE],
-        accel: f64,
-        mode: ContactMode,
-        len: f64,
+        next: &mut Padded,
     ) {
-        if self.record.len() == RECORD {
-            self.run(plant);
+        main.apply_with(step, x, hermite, next, &self.x, &mut self.next);
+    }
+
+    /// Takes the states of the last [`HandChain::step`], a piece of length `len` in `mode` at
+    /// the vehicle acceleration `accel`.
+    #[inline(always)]
+    pub fn accept(&mut self, plant: &Plant, mode: ContactMode, len: f64, accel: f64) {
+        if accel != 0.0 || self.accel_active {
+            self.accelerate(plant, mode, len, accel);
         }
-        self.record.push(Drive {
-            mech: mech[..MECH].try_into().expect("mechanical state"),
-            hermite: *hermite,
-            len,
-            accel,
-            mode,
-            grid: false,
-        });
-        self.open = true;
+        std::mem::swap(&mut self.x, &mut self.next);
+    }
+
+    /// The vehicle acceleration's part of a piece (rides at varying speed).
+    #[inline(never)]
+    fn accelerate(&mut self, plant: &Plant, mode: ContactMode, len: f64, accel: f64) {
+        let chain = &plant.hands;
+        // The key of the main step cache (`step_cache::StepCache::get`), without a division
+        // for the internal step itself.
+        let key = if len == chain.step {
+            TICKS as u64
+        } else {
+            (len / chain.step * TICKS + 0.5) as u64
+        };
+        if self.accel_steps.len() >= CACHE && !self.accel_steps.contains_key(&(mode, key)) {
+            self.accel_steps.clear();
+        }
+        let s = self
+            .accel_steps
+            .entry((mode, key))
+            .or_insert_with(|| Box::new(chain.accel(mode, key)));
+        if accel != 0.0 {
+            for (x, g) in self.next.iter_mut().zip(&s.blocks) {
+                *x += g * accel;
+            }
+        }
+        self.accel_active = s.filter.advance(&mut self.accel_filter, accel);
     }
 
     /// The internal step in progress ends on a grid point: a sample of the chain's channels
     /// is taken there.
     #[inline(always)]
-    pub fn grid_point(&mut self, plant: &Plant) {
-        match self.record.last_mut() {
-            Some(last) if self.open => last.grid = true,
-            _ => {
-                if self.record.len() == RECORD {
-                    self.run(plant);
-                }
-                self.record.push(Drive {
-                    mech: [0.0; MECH],
-                    hermite: [0.0; HERMITE],
-                    len: 0.0,
-                    accel: 0.0,
-                    mode: ContactMode::BOTH,
-                    grid: true,
-                });
-            }
-        }
-        self.open = false;
+    pub fn grid_point(&mut self) {
+        self.rms.push(self.channels());
     }
 
-    /// Runs every recorded piece through the chain, in order, and empties the record.
-    #[inline(never)]
-    pub fn run(&mut self, plant: &Plant) {
-        let chain = self
-            .plant
-            .get_or_insert_with(|| std::sync::Arc::new(ChainPlant::new(plant)))
-            .clone();
-        let HandChain {
-            cache,
-            weights,
-            x,
-            next,
-            rms,
-            record,
-            accel_filter,
-            accel_active,
-            wh_c,
-            ..
-        } = self;
-        for d in record.iter() {
-            if d.len > 0.0 {
-                // The key of the main step cache (`step_cache::StepCache::get`), without a
-                // division for the internal step itself.
-                let key = if d.len == chain.step {
-                    TICKS as u64
-                } else {
-                    (d.len / chain.step * TICKS + 0.5) as u64
-                };
-                let m = cache.get(&chain, d.mode, key);
-                x[..MECH].copy_from_slice(&d.mech);
-                m.apply_blocks(x, &d.hermite, next);
-                if d.accel != 0.0 || *accel_active {
-                    let s = cache.accel(&chain, d.mode, key);
-                    if d.accel != 0.0 {
-                        for (x, g) in next[LANES..].iter_mut().zip(&s.blocks[LANES..]) {
-                            *x += g * d.accel;
-                        }
-                    }
-                    *accel_active = s.filter.advance(accel_filter, d.accel);
-                }
-                std::mem::swap(x, next);
-            }
-            if d.grid {
-                rms.push(channels(weights, x, *accel_active, wh_c, accel_filter));
-            }
-        }
-        record.clear();
-        self.open = false;
-    }
-
-    /// The ISO 5349-1 results now, `off_grid` seconds after the last grid point (runs the
-    /// record first).
-    pub fn results(&mut self, plant: &Plant, off_grid: f64) -> HandsIso {
-        self.run(plant);
-        let aw = channels(
-            &self.weights,
-            &self.x,
-            self.accel_active,
-            &self.wh_c,
-            &self.accel_filter,
-        );
+    /// The ISO 5349-1 results now, `off_grid` seconds after the last grid point.
+    pub fn results(&self, off_grid: f64) -> HandsIso {
+        let aw = self.channels();
         let rms = self.rms.rms_with_tail(aw, off_grid);
         HandsIso {
             ahw_x: aw[X],
@@ -374,26 +279,31 @@ impl HandChain {
         }
     }
 
-    /// Writes the chain's state (the record run first): the filters' states, then the metrics.
-    pub fn save(&mut self, plant: &Plant, e: &mut Encoder) {
-        self.run(plant);
-        e.f64s(&self.x[LANES..]);
+    /// Writes the chain's state: the filters' states (each in [`LANES`] values, zeros after
+    /// its own), then the metrics.
+    pub fn save(&self, e: &mut Encoder) {
+        let mut padded = [0.0; BLOCKS * LANES];
+        for (b, block) in self.x.chunks_exact(ORDER).enumerate() {
+            padded[b * LANES..b * LANES + ORDER].copy_from_slice(block);
+        }
+        e.f64s(&padded);
         self.rms.save(e);
         e.f64s(&self.accel_filter);
     }
 
     /// Reads a state written by [`HandChain::save`].
     pub fn load(&mut self, d: &mut Decoder) -> Result<(), String> {
-        let filters = d.f64s(PADDED)?;
-        let orders = FILTERS.map(|(w, _)| state_space(w).order());
-        let padding = |b: usize| b * LANES + orders[b]..(b + 1) * LANES;
-        if filters.len() != PADDED - LANES
+        let filters = d.f64s(BLOCKS * LANES)?;
+        let padding = |b: usize| b * LANES + ORDER..(b + 1) * LANES;
+        if filters.len() != BLOCKS * LANES
             || !filters.iter().all(|v| v.is_finite())
             || !(0..BLOCKS).all(|b| filters[padding(b)].iter().all(|v| *v == 0.0))
         {
             return Err("FMU state: hand-arm filters do not fit this model".into());
         }
-        self.x[LANES..].copy_from_slice(&filters);
+        for (b, block) in self.x.chunks_exact_mut(ORDER).enumerate() {
+            block.copy_from_slice(&filters[b * LANES..b * LANES + ORDER]);
+        }
         self.rms.load(d)?;
         let accel = d.f64s(WD_ORDER)?;
         if accel.len() != WD_ORDER || !accel.iter().all(|v| v.is_finite()) {
@@ -403,32 +313,25 @@ impl HandChain {
         }
         self.accel_filter.copy_from_slice(&accel);
         self.accel_active = accel.iter().any(|v| *v != 0.0);
-        self.record.clear();
-        self.open = false;
         Ok(())
     }
-}
 
-/// The weighted handlebar channels of a chain state, with `Wh` of the vehicle acceleration in
-/// the longitudinal one while it is not zero (skipped otherwise: adding zeros could turn a
-/// -0.0 into +0.0).
-#[inline(always)]
-fn channels(
-    weights: &Weights,
-    x: &Padded,
-    accel_active: bool,
-    wh_c: &[f64; WD_ORDER],
-    accel_filter: &[f64; WD_ORDER],
-) -> [f64; CHANNELS] {
-    let mut aw = weights.of(x);
-    if accel_active {
-        aw[X] += wh_c
-            .iter()
-            .zip(accel_filter)
-            .map(|(c, y)| c * y)
-            .sum::<f64>();
+    /// The weighted handlebar channels now, with `Wh` of the vehicle acceleration in the
+    /// longitudinal one while it is not zero (skipped otherwise: adding zeros could turn a
+    /// -0.0 into +0.0).
+    #[inline(always)]
+    fn channels(&self) -> [f64; CHANNELS] {
+        let mut aw = self.weights.of(&self.x);
+        if self.accel_active {
+            aw[X] += self
+                .wh_c
+                .iter()
+                .zip(&self.accel_filter)
+                .map(|(c, y)| c * y)
+                .sum::<f64>();
+        }
+        aw
     }
-    aw
 }
 
 /// The r.m.s. since the start of the two channels sampled on the grid: the trapezoid rule
@@ -498,5 +401,83 @@ impl Rms {
         self.last.copy_from_slice(&last);
         self.int2.copy_from_slice(&int2);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::discretize::discretize_ladder_exp;
+    use crate::model::step_cache::PARTS;
+
+    /// The chain's rows from the main ladder's exponentials are its own exact discretisation:
+    /// against a ladder of the chain's own augmented matrix, every level, every contact mode,
+    /// the default scooter, the stiffest tyre and suspension of the study, and other steps.
+    #[test]
+    fn downstream_rows_match_the_chains_own_ladder() {
+        let stiff = Params {
+            tire_k: 1e6,
+            suspension_k: 1e6,
+            ..Params::default()
+        };
+        let fine = Params {
+            step: 1e-3,
+            ..Params::default()
+        };
+        let coarse = Params {
+            step: 5e-3,
+            ..Params::default()
+        };
+        let levels = PARTS.trailing_zeros();
+        let mut worst = 0.0_f64;
+        for params in [Params::default(), stiff, fine, coarse] {
+            let plant = Plant::new(&params);
+            let chain = &plant.hands;
+            for mode in ContactMode::ALL {
+                let sys = plant.system(mode);
+                let exps: Vec<_> =
+                    discretize_ladder_exp(&sys.a, &sys.b, &sys.bd, &sys.bc, params.step, levels)
+                        .into_iter()
+                        .map(|(_, e)| e)
+                        .collect();
+                let s = &chain.systems[mode.index()];
+                let fast = downstream_ladder::<STATES, { MECH + INPUT_CHAIN }>(
+                    &s.a,
+                    &s.b,
+                    &s.bd,
+                    &s.bc,
+                    MECH,
+                    params.step,
+                    levels,
+                    &exps,
+                    plant.states(),
+                )
+                .expect("short enough for the series");
+                let own = discretize_ladder(&s.a, &s.b, &s.bd, &s.bc, params.step, levels);
+                for (f, o) in fast.iter().zip(&own) {
+                    for r in MECH..s.a.nrows() {
+                        let i = r - f.first;
+                        let got: Vec<f64> = (f.d.phi.row(i).iter())
+                            .chain(f.d.g.row(i).iter())
+                            .chain(std::iter::once(&f.d.gc[i]))
+                            .copied()
+                            .collect();
+                        let want: Vec<f64> = (o.phi.row(r).iter())
+                            .chain(o.g.row(r).iter())
+                            .chain(std::iter::once(&o.gc[r]))
+                            .copied()
+                            .collect();
+                        let scale = want.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+                        let err = got
+                            .iter()
+                            .zip(&want)
+                            .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+                        worst = worst.max(err / scale);
+                    }
+                }
+            }
+        }
+        eprintln!("downstream rows vs the chain's own ladder: {worst:e} of each row's largest");
+        assert!(worst < 1e-12, "{worst:e}");
     }
 }

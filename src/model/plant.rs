@@ -7,6 +7,7 @@ use super::dynamics::{
     coupled_accel_column, coupled_system, filter_weights, ContactMode, LinearSystem, Mechanics,
     RoadSample, Site, CHANNELS, CHANNEL_COUNT, FILTERS, FILTER_COUNT, MECH,
 };
+use super::hand_arm::ChainPlant;
 use super::params::Params;
 use super::vehicle_accel::WD_ORDER;
 use super::weighting::{state_space, StateSpace, Weighting};
@@ -44,6 +45,8 @@ pub struct Plant {
     pub accel_column: DVector<f64>,
     /// The Wd filter of the vehicle acceleration's own part of `a_x`.
     pub accel_filter: StateSpace,
+    /// The hand-arm chain's systems (`docs/model.md#hand-arm`).
+    pub hands: ChainPlant,
 }
 
 impl Plant {
@@ -75,6 +78,7 @@ impl Plant {
         assert_eq!(accel_filter.a.nrows(), WD_ORDER, "order of Wd");
         Plant {
             accel_column: coupled_accel_column(&mech),
+            hands: ChainPlant::new(&mech, params),
             accel_filter,
             params: params.clone(),
             mech,

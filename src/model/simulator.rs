@@ -1,7 +1,6 @@
 //! The step driver: advances the coupled state on a fixed grid aligned to absolute time,
 //! feeds the ISO 2631-1 channels, and handles tyre lift-off and off-grid communication points.
 
-use std::cell::RefCell;
 use std::sync::Arc;
 
 use super::dynamics::{ContactMode, RoadSample, CHANNEL_COUNT, MECH};
@@ -67,9 +66,8 @@ pub struct Simulator {
     road: RoadProfile,
     record: RoadRecord,
     channels: Channels<CHANNEL_COUNT>,
-    /// The hand-arm chain, run from its record when read (hence behind a cell: reading is
-    /// `&self`).
-    hands: RefCell<HandChain>,
+    /// The hand-arm chain, stepped with the coupled state.
+    hands: HandChain,
     /// The coupled state in the kernels' layout.
     x: Box<Padded>,
     /// Where a step writes the next state; swapped with `x` (pointers only) once accepted.
@@ -93,7 +91,7 @@ impl Simulator {
         let plant = Arc::new(Plant::new(params));
         let road = RoadProfile::new(&params.road)?;
         let channels = Channels::new(params.step, MTVV_WINDOW)?;
-        let hands = RefCell::new(HandChain::new(&plant));
+        let hands = HandChain::new(&plant);
         let origin = GridTime { n: 0, frac: 0.0 };
         let mut sim = Simulator {
             x: Box::new([0.0; PADDED]),
@@ -187,7 +185,7 @@ impl Simulator {
 
     /// The ISO 5349-1 results at the handlebar now (`docs/model.md#hand-arm`).
     pub fn hands(&self) -> HandsIso {
-        self.hands.borrow_mut().results(&self.plant, self.now.frac)
+        self.hands.results(self.now.frac)
     }
 
     /// Offset from the last grid point [s] (0 on the grid).
@@ -226,7 +224,7 @@ impl Simulator {
         self.record.save(e);
         self.channels.save(e);
         self.accel.save(e);
-        self.hands.borrow_mut().save(&self.plant, e);
+        self.hands.save(e);
     }
 
     /// A ride with `params` continuing from a state written by [`Simulator::save`].
@@ -265,7 +263,7 @@ impl Simulator {
         sim.record = RoadRecord::load(d)?;
         sim.channels.load(d)?;
         sim.accel = VehicleAccel::load(d)?;
-        sim.hands.get_mut().load(d)?;
+        sim.hands.load(d)?;
         // A function of the state just read, so recomputed rather than trusted.
         sim.mode = sim.plant.contact_mode(&sim.x[..], &sim.road_now);
         Ok(sim)
@@ -444,7 +442,7 @@ impl Simulator {
         self.now = target;
         self.road_now = road_end;
         if target.frac == 0.0 {
-            self.hands.get_mut().grid_point(&self.plant);
+            self.hands.grid_point();
             self.channels.push(self.weighted());
             let rear = self.distance() - self.params().wheelbase;
             self.record.forget_before(rear);
@@ -468,7 +466,7 @@ impl Simulator {
         if p.depth > 0 {
             // Inside a bisection the mode is likely to change again: look at the mechanics
             // alone (a quarter of the work) before stepping everything.
-            let mut mech = step.apply_lead(&self.x, &hermite);
+            let mut mech = step.main.apply_lead(&self.x, &hermite);
             if !self.accel.is_idle() {
                 self.accel
                     .add_to_mechanics(&self.plant, p.mode, p.len, &mut mech);
@@ -477,18 +475,22 @@ impl Simulator {
             if p.depth < MAX_BISECTIONS && end != p.mode {
                 return self.bisect(p);
             }
-            step.apply(&self.x, &hermite, &mut self.next);
-            self.accept(p, &hermite);
+            self.hands
+                .step(&step.main, &step.hands, &self.x, &hermite, &mut self.next);
+            self.accept(p);
             return end;
         }
-        step.apply(&self.x, &hermite, &mut self.next);
+        // The hand-arm chain's step too, though a contact change may yet reject the piece
+        // (rarely: cheaper than looking the matrices up again once it is accepted).
+        self.hands
+            .step(&step.main, &step.hands, &self.x, &hermite, &mut self.next);
         if !self.accel.is_idle() {
             self.accel
                 .add_to_state(&self.plant, p.mode, p.len, &mut self.next);
         }
         let end = self.plant.contact_mode(&self.next[..], &p.road_b);
         if p.depth == MAX_BISECTIONS || end == p.mode {
-            self.accept_next(p, &hermite);
+            self.accept_next(p);
             return end;
         }
         self.bisect(p)
@@ -496,25 +498,20 @@ impl Simulator {
 
     /// Takes the state a piece wrote into `next` (the vehicle acceleration's part still to add).
     #[inline(always)]
-    fn accept(&mut self, p: Piece, hermite: &[f64; HERMITE]) {
+    fn accept(&mut self, p: Piece) {
         if !self.accel.is_idle() {
             self.accel
                 .add_to_state(&self.plant, p.mode, p.len, &mut self.next);
         }
-        self.accept_next(p, hermite);
+        self.accept_next(p);
     }
 
-    /// Takes the complete state in `next` and advances the filter of the vehicle acceleration.
+    /// Takes the complete state in `next` (and the hand-arm chain's) and advances the filter of
+    /// the vehicle acceleration.
     #[inline(always)]
-    fn accept_next(&mut self, p: Piece, hermite: &[f64; HERMITE]) {
-        self.hands.get_mut().record(
-            &self.plant,
-            &self.x[..],
-            hermite,
-            self.accel.now(),
-            p.mode,
-            p.len,
-        );
+    fn accept_next(&mut self, p: Piece) {
+        self.hands
+            .accept(&self.plant, p.mode, p.len, self.accel.now());
         std::mem::swap(&mut self.x, &mut self.next);
         if !self.accel.is_idle() {
             self.accel.advance_filter(&self.plant, p.mode, p.len);

@@ -3,10 +3,21 @@
 
 use std::collections::HashMap;
 
-use super::discretize::{discretize, discretize_ladder};
+use super::discretize::{discretize, discretize_ladder_exp};
 use super::dynamics::ContactMode;
+use super::hand_arm::HandStep;
 use super::layout::{step_matrices, StepMatrices};
 use super::plant::Plant;
+
+/// The matrices of one step: the coupled state's, and the hand-arm chain's rows
+/// (`docs/model.md#hand-arm`), from its own discretisation of the same length.
+#[derive(Clone, Debug)]
+pub struct Step {
+    /// The coupled state's step.
+    pub main: StepMatrices,
+    /// The hand-arm filters' rows.
+    pub hands: HandStep,
+}
 
 /// Steps of `k / PARTS` of the internal step (`k = 1..=PARTS`) have their own cache entries,
 /// found in O(1): contact changes located within an internal step, and communication steps
@@ -17,18 +28,31 @@ pub const PARTS: u32 = 256;
 pub const TICKS: f64 = (1u64 << 24) as f64;
 
 /// Exact discretisation of `plant` in `mode` over a step `h`.
-pub fn step(plant: &Plant, mode: ContactMode, h: f64) -> StepMatrices {
+pub fn step(plant: &Plant, mode: ContactMode, h: f64) -> Step {
     let sys = plant.system(mode);
-    step_matrices(plant, &discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h))
+    Step {
+        main: step_matrices(plant, &discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h)),
+        hands: plant.hands.step(mode, h),
+    }
 }
 
 /// The exact discretisations over `h, h/2, ..., h/2^levels`, in that order, from one
 /// matrix exponential ([`discretize_ladder`]).
-pub fn ladder(plant: &Plant, mode: ContactMode, h: f64, levels: u32) -> Vec<StepMatrices> {
+///
+/// The hand-arm chain's rows come from the same exponentials ([`super::hand_arm::ChainPlant`]).
+pub fn ladder(plant: &Plant, mode: ContactMode, h: f64, levels: u32) -> Vec<Step> {
     let sys = plant.system(mode);
-    discretize_ladder(&sys.a, &sys.b, &sys.bd, &sys.bc, h, levels)
-        .iter()
-        .map(|d| step_matrices(plant, d))
+    let (main, exps): (Vec<_>, Vec<_>) =
+        discretize_ladder_exp(&sys.a, &sys.b, &sys.bd, &sys.bc, h, levels)
+            .into_iter()
+            .unzip();
+    let hands = plant.hands.ladder(mode, h, levels, &exps, plant.states());
+    main.iter()
+        .zip(hands)
+        .map(|(d, hands)| Step {
+            main: step_matrices(plant, d),
+            hands,
+        })
         .collect()
 }
 /// Lazily built step matrices of one instance: steps of whole parts of the internal step in
@@ -37,8 +61,8 @@ pub fn ladder(plant: &Plant, mode: ContactMode, h: f64, levels: u32) -> Vec<Step
 #[derive(Clone, Debug)]
 pub struct StepCache {
     /// `[mode * (PARTS + 1) + k]`: a step of `k / PARTS` of the internal step.
-    parts: Vec<Option<Box<StepMatrices>>>,
-    partial: Vec<(ContactMode, u64, Box<StepMatrices>)>,
+    parts: Vec<Option<Box<Step>>>,
+    partial: Vec<(ContactMode, u64, Box<Step>)>,
     /// Where each entry of `partial` is, by mode and length in ticks.
     index: HashMap<(ContactMode, u64), usize>,
     /// The entry of `partial` replaced next once it is full (oldest first).
@@ -83,7 +107,7 @@ impl StepCache {
     /// matrices are those of the resolved length itself, so they never depend on which of the
     /// nearly equal lengths came first (a restored state continues bit-identically).
     #[inline]
-    pub fn get(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &StepMatrices {
+    pub fn get(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &Step {
         // The internal step and its halvings compare exactly (scaling by 2 is exact): no
         // division on the common paths.
         let mut halved = plant.params.step;
@@ -111,7 +135,7 @@ impl StepCache {
     /// first time one is needed in a mode ([`ladder`]): a bisected step uses
     /// several, and so each of them always comes from the same computation.
     #[inline]
-    pub fn part(&mut self, plant: &Plant, mode: ContactMode, k: u32) -> &StepMatrices {
+    pub fn part(&mut self, plant: &Plant, mode: ContactMode, k: u32) -> &Step {
         assert!(
             (1..=PARTS).contains(&k),
             "a whole number of parts of a step"
@@ -147,7 +171,7 @@ impl StepCache {
 
     /// Matrices of a step of `key` ticks, not a whole number of parts.
     #[inline(never)]
-    fn partial(&mut self, plant: &Plant, mode: ContactMode, key: u64) -> &StepMatrices {
+    fn partial(&mut self, plant: &Plant, mode: ContactMode, key: u64) -> &Step {
         let last = self.partial.get(self.last_hit);
         let hit = match last {
             Some(e) if e.0 == mode && e.1 == key => Some(self.last_hit),
@@ -181,6 +205,7 @@ impl StepCache {
 mod tests {
     use super::*;
     use crate::kernel::Isa;
+    use crate::model::discretize::discretize_ladder;
     use crate::model::layout::{pad, unpad, Padded, HERMITE, PADDED};
     use crate::model::Params;
 
@@ -198,7 +223,7 @@ mod tests {
     #[test]
     fn wide_and_portable_kernels_agree_to_the_bit() {
         let plant = Plant::new(&Params::default());
-        let m = step(&plant, ContactMode::BOTH, 2e-3);
+        let m = step(&plant, ContactMode::BOTH, 2e-3).main;
         let x = test_state(&plant);
         let mut portable = [1.0; PADDED];
         m.clone()
@@ -271,7 +296,7 @@ mod tests {
         let plant = Plant::new(&Params::default());
         for mode in ContactMode::ALL {
             let h = 1.3e-3;
-            let m = step(&plant, mode, h);
+            let m = step(&plant, mode, h).main;
             let sys = plant.system(mode);
             let d = discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h);
             let n = plant.states();
