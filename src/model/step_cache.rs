@@ -134,29 +134,34 @@ impl StepCache {
     /// The internal step and its halvings (`k` a power of two) are all made at once, the
     /// first time one is needed in a mode ([`ladder`]): a bisected step uses
     /// several, and so each of them always comes from the same computation.
-    #[inline]
+    #[inline(always)]
     pub fn part(&mut self, plant: &Plant, mode: ContactMode, k: u32) -> &Step {
         assert!(
             (1..=PARTS).contains(&k),
             "a whole number of parts of a step"
         );
-        let row = mode.index() * (PARTS as usize + 1);
-        if self.parts[row + k as usize].is_none() {
-            let step = plant.params.step;
-            if k.is_power_of_two() {
-                let levels = PARTS.trailing_zeros();
-                let ladder = ladder(plant, mode, step, levels);
-                for (d, m) in (0..=levels).zip(ladder) {
-                    self.parts[row + (PARTS >> d) as usize] = Some(Box::new(m));
-                }
-            } else {
-                let h = k as f64 / PARTS as f64 * step;
-                self.parts[row + k as usize] = Some(Box::new(self::step(plant, mode, h)));
-            }
+        let at = mode.index() * (PARTS as usize + 1) + k as usize;
+        if self.parts[at].is_none() {
+            self.make_part(plant, mode, k);
         }
-        self.parts[row + k as usize]
-            .as_deref()
-            .expect("computed above")
+        self.parts[at].as_deref().expect("computed above")
+    }
+
+    /// Computes the matrices of [`StepCache::part`] (out of line: once per mode and length).
+    #[inline(never)]
+    fn make_part(&mut self, plant: &Plant, mode: ContactMode, k: u32) {
+        let row = mode.index() * (PARTS as usize + 1);
+        let step = plant.params.step;
+        if k.is_power_of_two() {
+            let levels = PARTS.trailing_zeros();
+            let ladder = ladder(plant, mode, step, levels);
+            for (d, m) in (0..=levels).zip(ladder) {
+                self.parts[row + (PARTS >> d) as usize] = Some(Box::new(m));
+            }
+        } else {
+            let h = k as f64 / PARTS as f64 * step;
+            self.parts[row + k as usize] = Some(Box::new(self::step(plant, mode, h)));
+        }
     }
 
     /// How many step matrices have been computed and are held.
