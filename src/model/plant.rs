@@ -8,6 +8,7 @@ use super::dynamics::{
     RoadSample, Site, CHANNELS, CHANNEL_COUNT, FILTERS, FILTER_COUNT, MECH,
 };
 use super::contact_events::{DenseSystem, Locator};
+use super::hand_arm::ChainPlant;
 use super::layout::{block_start, PADDED};
 use super::params::Params;
 use super::vehicle_accel::WD_ORDER;
@@ -48,6 +49,8 @@ pub struct Plant {
     pub accel_filter: StateSpace,
     /// Every mode's system, dense in the padded layout, for contact changes inside a piece.
     pub events: Locator<PADDED>,
+    /// The hand-arm chain's systems (`docs/model.md#hand-arm`).
+    pub hands: ChainPlant,
 }
 
 impl Plant {
@@ -88,6 +91,7 @@ impl Plant {
         Plant {
             events,
             accel_column,
+            hands: ChainPlant::new(&mech, params),
             accel_filter,
             params: params.clone(),
             mech,
