@@ -2,6 +2,9 @@
 //! at every communication point and the exact bits hashed (SHA-256). The digests were
 //! recorded once; a change of any output bit in any of these rides fails here. Refactoring
 //! must leave them as they are; a deliberate change of the model must record them again.
+//! The rides with tyre lift-off were recorded again when contact changes became events
+//! located inside their pieces (`docs/model.md#contact-events`); the linear-tyre ride kept its
+//! digest.
 //!
 //! The outputs are named in a fixed list below, so that a new output does not change the
 //! digests of the old ones.
@@ -162,7 +165,7 @@ fn default_ab_road_20_s_at_1_ms() {
     let digest = ride(&f, 1e-3, 20_000, |_, _| {});
     assert_eq!(
         digest,
-        "e7fab9d4b4d0c125638074b4acfdbdd2755ef91df9b098d14237aa2326157511"
+        "ea60802196ff2a7dd2ec9d10a40eaa0c9f861395d595cccb60bd2d4dfe3e17f2"
     );
 }
 
@@ -174,7 +177,7 @@ fn cd_road_with_lift_off_10_s_at_0_37_ms() {
     let digest = ride(&f, 0.37e-3, 27_027, |_, _| {});
     assert_eq!(
         digest,
-        "656f6c84251298c4c82839768ad7ec2aad839218532c809ba5ab7576d6413cc5"
+        "3dcb3561aa10134371042c3cdeae05d0ae6a3cad45923dbebd1095dc02ece77a"
     );
 }
 
@@ -220,7 +223,7 @@ fn external_road_with_input_derivatives_and_varying_speed() {
     let digest = ride(&f, 5e-3, 2_000, bumps_at_varying_speed);
     assert_eq!(
         digest,
-        "5358fac0afc39c0286d1938943625a3025a0a30c023e9e21aeda22411015feb3"
+        "5af09b9971eaebf677b3b769c5ca1e41741c21b3d22859afd0931b22a24a3a55"
     );
     let f = Fmu::new("golden_external_kinematics");
     set(&f, "road.phi0", 0.0);
@@ -246,7 +249,7 @@ fn non_default_parameters_bc_road_10_s_at_5_ms() {
     let digest = ride(&f, 5e-3, 2_000, |_, _| {});
     assert_eq!(
         digest,
-        "cd80e66ce9d77bd33debba63715923a030ca0f153362907cad6b4abafda515c1"
+        "f5bd8228e415dda033009df59a89f8671949fc808fe7fa29c14542938f591248"
     );
 }
 
@@ -280,12 +283,12 @@ fn hand_arm_outputs_in_the_golden_rides() {
     assert_eq!(f.set_integer("road.seed", 7), fmi2OK);
     digests.push(ride_hashing(&f, HANDS, 5e-3, 2_000, |_, _| {}));
     let want: [&str; 6] = [
-        "2f383b4433629bd9a96640baa6051766ffb9fc538e8cb387e9e94b7e4e61b909",
-        "fa4f4e530a0eeab615ae093c194976086cc60cdcbeb08d16cff968f7c33b1c51",
-        "45d0aec96f2f48bd6d2b8813691f6d276129d8841ca407c6bf2b9ddc0719593c",
-        "0f186f9b59192399fed287d5f091f58e72d2bdaf4b5824cb375c55c1e8e6b0ad",
-        "8f7a43a64a1722e4e95e795c5ace082fb51fe66936cb10229ab0c07c24ecfe94",
-        "d8d1a747474a3b6524416451c9c2d4ee876665a1b733f62e1443715edf9cf521",
+        "d53d8526c9823d06081639b7416dea77a1808d7782558c1b9c56a421d2a357ac",
+        "a52700ff831d9acea6faad720924142cb91d8f6f6437077b3b5126eb6718f3ac",
+        "f0d03f248e816ff9d304701201ab9852a883e6e0d67a9293cc6d3a81545ef125",
+        "356facbe55866af66b5155ad36e57f3d119df135c8a62c644b4c4c4bbf13a722",
+        "31067ed080b2c365f8812d59d9deff24730e9d1dbcf89f6f044bcf82ab44737f",
+        "419d459e9c52a8110493a2a95ba79b10c5cfcebd9f0a93d230fd79eecddb6509",
     ];
     assert_eq!(digests, want);
 }
