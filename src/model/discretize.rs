@@ -193,19 +193,33 @@ pub fn downstream_ladder<const D: usize, const U: usize>(
         for (g, t) in g.0.as_flattened_mut().iter_mut().zip(t.0.as_flattened()) {
             *g += t;
         }
-        let s_small = negligible(s.as_flattened(), s_big.as_flattened_mut());
-        let t_small = negligible(t.0.as_flattened(), t_big.0.as_flattened_mut());
-        small = if s_small && t_small { small + 1 } else { 0 };
-        if small == 2 {
-            break;
+        // (The first terms are the largest: no need to look.)
+        if k >= 4 {
+            let s_small = negligible(s.as_flattened(), s_big.as_flattened_mut());
+            let t_small = negligible(t.0.as_flattened(), t_big.0.as_flattened_mut());
+            small = if s_small && t_small { small + 1 } else { 0 };
+            if small == 2 {
+                break;
+            }
+        } else {
+            for (b, s) in s_big.as_flattened_mut().iter_mut().zip(s.as_flattened()) {
+                *b = b.max(s.abs());
+            }
+            for (b, t) in t_big
+                .0
+                .as_flattened_mut()
+                .iter_mut()
+                .zip(t.0.as_flattened())
+            {
+                *b = b.max(t.abs());
+            }
         }
     }
     let mut len = t0;
     let mut out = Vec::with_capacity(levels as usize + 1);
     for d in (0..=levels).rev() {
         if d < levels {
-            let f = Columns::of(&upstream[d as usize + 1], &u_up);
-            let mut next = f.right_of(&x);
+            let mut next = right_of_submatrix(&x, &upstream[d as usize + 1], &u_up);
             let gx = g.times(&x);
             for (n, gx) in next.as_flattened_mut().iter_mut().zip(gx.as_flattened()) {
                 *n += gx;
@@ -237,6 +251,29 @@ fn negligible(term: &[f64], big: &mut [f64]) -> bool {
         all &= t <= eps * *b;
     }
     all
+}
+
+/// `a * m[index, index]`, skipping the zeros of `m`.
+fn right_of_submatrix<const D: usize, const U: usize>(
+    a: &Block<D, U>,
+    m: &DMatrix<f64>,
+    index: &[usize; U],
+) -> Block<D, U> {
+    let rows = m.nrows();
+    let all = m.as_slice();
+    std::array::from_fn(|j| {
+        let col = &all[index[j] * rows..(index[j] + 1) * rows];
+        let mut out = [0.0; D];
+        for (a, &r) in a.iter().zip(index) {
+            let p = col[r];
+            if p != 0.0 {
+                for (o, x) in out.iter_mut().zip(a) {
+                    *o += x * p;
+                }
+            }
+        }
+        out
+    })
 }
 
 /// The nonzeros of a square matrix by column, to multiply with from the right.

@@ -340,6 +340,8 @@ impl HandChain {
 #[derive(Clone, Debug)]
 struct Rms {
     h: f64,
+    /// `h / 2`.
+    half: f64,
     samples: u64,
     last: [f64; CHANNELS],
     int2: [f64; CHANNELS],
@@ -349,6 +351,7 @@ impl Rms {
     fn new(h: f64) -> Self {
         Rms {
             h,
+            half: 0.5 * h,
             samples: 0,
             last: [0.0; CHANNELS],
             int2: [0.0; CHANNELS],
@@ -358,7 +361,7 @@ impl Rms {
     #[inline(always)]
     fn push(&mut self, a: [f64; CHANNELS]) {
         if self.samples > 0 {
-            let half = 0.5 * self.h;
+            let half = self.half;
             for ((s, l), a) in self.int2.iter_mut().zip(&self.last).zip(&a) {
                 *s += half * (l * l + a * a);
             }

@@ -161,6 +161,7 @@ impl Simulator {
 
     /// The weighted accelerations of every ISO channel now, in
     /// [`super::dynamics::CHANNELS`] order.
+    #[inline(always)]
     pub fn weighted(&self) -> [f64; CHANNEL_COUNT] {
         let mut aw = self.weights.of(&self.x);
         self.accel.add_weighted(&self.plant, &mut aw);
