@@ -31,7 +31,9 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(60.0);
-    println!("| road | contact changes 1/s | lift-off: simulated s per CPU s | linear tyre | ratio |");
+    println!(
+        "| road | contact changes 1/s | lift-off: simulated s per CPU s | linear tyre | ratio |"
+    );
     println!("|---|---:|---:|---:|---:|");
     for (name, phi0) in ROADS {
         let (wall, changes) = ride(phi0, true, seconds);

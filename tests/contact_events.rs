@@ -76,10 +76,18 @@ fn change_error(fmu: &[ContactChange], reference: &[reference::ContactChange]) -
 /// Largest of the r.m.s. differences of `feet.a_z` and `feet.a_x` relative to the r.m.s. of
 /// the reference's `scale` (its samples over the whole ride).
 fn feet_error(fmu: &[Outputs], reference: &[(f64, f64)], scale: &[(f64, f64)]) -> f64 {
-    let rms = |v: &mut dyn Iterator<Item = f64>, n: usize| (v.map(|x| x * x).sum::<f64>() / n as f64).sqrt();
+    let rms = |v: &mut dyn Iterator<Item = f64>, n: usize| {
+        (v.map(|x| x * x).sum::<f64>() / n as f64).sqrt()
+    };
     let (n, m) = (fmu.len(), scale.len());
-    let ez = rms(&mut fmu.iter().zip(reference).map(|(o, r)| o.feet_a_z - r.0), n);
-    let ex = rms(&mut fmu.iter().zip(reference).map(|(o, r)| o.feet_a_x - r.1), n);
+    let ez = rms(
+        &mut fmu.iter().zip(reference).map(|(o, r)| o.feet_a_z - r.0),
+        n,
+    );
+    let ex = rms(
+        &mut fmu.iter().zip(reference).map(|(o, r)| o.feet_a_x - r.1),
+        n,
+    );
     let sz = rms(&mut scale.iter().map(|r| r.0), m);
     let sx = rms(&mut scale.iter().map(|r| r.1), m);
     (ez / sz).max(ex / sx)
@@ -134,7 +142,10 @@ fn first_second_of_rough_rides_matches_the_reference() {
         for kmh in [10.0, 20.0] {
             for (e, e_table, ec) in against_reference(phi0, kmh, 1.0) {
                 assert!(e < 1e-5, "feet accelerations {e:.2e} from the reference");
-                assert!(ec < 1e-6, "a contact change {ec:.1e} s from the reference's");
+                assert!(
+                    ec < 1e-6,
+                    "a contact change {ec:.1e} s from the reference's"
+                );
                 // The cubic road between samples, against the table itself (2 ms steps).
                 assert!(e_table < 1e-4, "{e_table:.2e} from the road table's ride");
             }
@@ -159,11 +170,17 @@ fn twenty_seconds_of_bc_match_the_reference() {
         .fold(0.0, f64::max)
         / (a.iter().map(|x| x.0 * x.0).sum::<f64>() / a.len() as f64).sqrt();
     println!("BC twins: {twins:.2e}");
-    assert!(twins < 1e-6, "the BC reference and its twin part by {twins:.2e}");
+    assert!(
+        twins < 1e-6,
+        "the BC reference and its twin part by {twins:.2e}"
+    );
     for (e, _, ec) in against_reference(BC, 20.0, 20.0) {
         assert!(e < 1e-4, "feet accelerations {e:.2e} from the reference");
         // Over 20 s and 363 changes the small differences move a grazing change by up to
         // 2 us (0.37 ms steps, whose lengths are resolved to 1.2e-10 s).
-        assert!(ec < 1e-5, "a contact change {ec:.1e} s from the reference's");
+        assert!(
+            ec < 1e-5,
+            "a contact change {ec:.1e} s from the reference's"
+        );
     }
 }

@@ -64,10 +64,7 @@ fn ensembles(phi0: f64) -> Vec<Vec<f64>> {
                         })
                     })
                     .collect();
-                halves
-                    .into_iter()
-                    .flat_map(|h| h.join().unwrap())
-                    .collect()
+                halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
             })
         })
         .collect()
@@ -88,7 +85,10 @@ fn mean_comfort_index_does_not_depend_on_the_communication_step() {
             for b in a + 1..STEPS.len() {
                 let ((ma, sa), (mb, sb)) = (stats[a], stats[b]);
                 let z = (ma - mb) / (sa * sa + sb * sb).sqrt();
-                println!("{name} {:?} vs {:?}: {z:+.2} combined s.e.", STEPS[a], STEPS[b]);
+                println!(
+                    "{name} {:?} vs {:?}: {z:+.2} combined s.e.",
+                    STEPS[a], STEPS[b]
+                );
                 assert!(
                     z.abs() < 3.0,
                     "{name}: {:?} vs {:?} differ by {z:.2} combined s.e.",

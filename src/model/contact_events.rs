@@ -4,11 +4,11 @@
 //! `step / 2^MAX_BISECTIONS`; inside that cell the change is located where the linear contact
 //! force crosses zero, on the piece's own exact solution. The cell is short (31 us at the
 //! default step, a few hundredths of a radian of the fastest mode), so the solution is its
-//! Taylor series, summed to rounding: the state's series follows from `x' = A x + B u + Bd u'
-//! + bc + ba a` with the cubic road of the cell as a polynomial input. The contact force is
-//! linear in the mechanical state, so its series is a polynomial whose first sign change is
-//! bracketed by sampling and bisected to rounding. The cell is then stepped to the change in
-//! the old mode and on in the new one, by the same series.
+//! Taylor series, summed to rounding: the state's series follows from
+//! `x' = A x + B u + Bd u' + bc + ba a` with the cubic road of the cell as a polynomial input.
+//! The contact force is linear in the mechanical state, so its series is a polynomial whose
+//! first sign change is bracketed by sampling and solved to rounding. The cell is then stepped
+//! to the change in the old mode and on in the new one, by the same series.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -148,7 +148,13 @@ impl<const P: usize> DenseSystem<P> {
     /// The next Taylor coefficient `t_{j+1}` of the first `rows` states from `t_j` (`x(s) =
     /// sum t_j s^j`), the road `u` as polynomials and the constant forcing in `t_1` only.
     #[inline(always)]
-    fn next_term<const ROWS: usize>(&self, t: &[f64; P], j: usize, u: &Road, accel: f64) -> [f64; P] {
+    fn next_term<const ROWS: usize>(
+        &self,
+        t: &[f64; P],
+        j: usize,
+        u: &Road,
+        accel: f64,
+    ) -> [f64; P] {
         let rows = ROWS;
         let mut out = [0.0; P];
         for (col, &tc) in self.mech.iter().zip(t) {
@@ -405,7 +411,9 @@ mod tests {
         use crate::model::Params;
         let plant = Plant::new(&Params::default());
         let n = plant.states();
-        let x0: Vec<f64> = (0..n).map(|i| 1e-3 * ((i * 7919 % 13) as f64 - 6.0)).collect();
+        let x0: Vec<f64> = (0..n)
+            .map(|i| 1e-3 * ((i * 7919 % 13) as f64 - 6.0))
+            .collect();
         let x = pad(&plant, &x0);
         let h = [1e-3, 2e-2, -3e-3, 4e-2, 5e-4, -1e-2, 2e-3, 3e-2];
         for mode in ContactMode::ALL {
@@ -414,7 +422,13 @@ mod tests {
                 let d = discretize(&s.a, &s.b, &s.bd, &s.bc, len);
                 let hv = nalgebra::DVector::from_row_slice(&h);
                 let exact = &d.phi * nalgebra::DVector::from_vec(x0.clone()) + &d.g * hv + &d.gc;
-                let series = unpad(&plant, &plant.events.system(mode).advance(&x, &road_of(&h, len), 0.0, len));
+                let series = unpad(
+                    &plant,
+                    &plant
+                        .events
+                        .system(mode)
+                        .advance(&x, &road_of(&h, len), 0.0, len),
+                );
                 for i in 0..n {
                     let scale = exact.iter().fold(0.0f64, |m, v| m.max(v.abs()));
                     assert!(
@@ -428,4 +442,3 @@ mod tests {
         }
     }
 }
-

@@ -3,11 +3,11 @@
 
 use nalgebra::DVector;
 
+use super::contact_events::{DenseSystem, Locator};
 use super::dynamics::{
     coupled_accel_column, coupled_system, filter_weights, ContactMode, LinearSystem, Mechanics,
     RoadSample, Site, CHANNELS, CHANNEL_COUNT, FILTERS, FILTER_COUNT, MECH,
 };
-use super::contact_events::{DenseSystem, Locator};
 use super::hand_arm::ChainPlant;
 use super::layout::{block_start, PADDED};
 use super::params::Params;

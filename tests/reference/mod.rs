@@ -179,11 +179,7 @@ impl Scooter {
         let f_s = p.alpha0.cos()
             * (p.suspension_k * (y[0] + self.lf * y[1] - y[2])
                 + self.d_fs * (y[3] + self.lf * y[4] - y[5]));
-        let forces = Vector3::new(
-            -f_s + df[1],
-            -self.lf * f_s - self.lb * df[1],
-            f_s + df[0],
-        );
+        let forces = Vector3::new(-f_s + df[1], -self.lf * f_s - self.lb * df[1], f_s + df[0]);
         self.mass_inv * forces
     }
 
