@@ -137,14 +137,14 @@ impl<const M: usize, const U: usize, const B: usize, const P: usize> StepMatrice
     /// [`PackedBlocks::apply`] does (`packed_x` to `packed_out`), in one go: each gives the same
     /// bits as alone, and the inputs are loaded once for both.
     #[inline(always)]
-    pub fn apply_with<const T: usize>(
+    pub fn apply_with<const T: usize, const W: usize>(
         &self,
-        packed: &PackedBlocks<M, U, T>,
+        packed: &PackedBlocks<M, U, T, W>,
         x: &[f64; P],
         u: &[f64; U],
         out: &mut [f64; P],
-        packed_x: &[f64; T],
-        packed_out: &mut [f64; T],
+        packed_x: &PackedState<T, W>,
+        packed_out: &mut PackedState<T, W>,
     ) {
         #[cfg(target_arch = "x86_64")]
         match self.isa {
@@ -160,7 +160,7 @@ impl<const M: usize, const U: usize, const B: usize, const P: usize> StepMatrice
         {
             apply_body(self, x, u, out);
             let xm: &[f64; M] = x[..M].try_into().expect("leading block");
-            packed_body(packed, xm, packed_x, u, packed_out);
+            packed_portable(packed, xm, packed_x, u, packed_out);
         }
     }
 
@@ -220,18 +220,20 @@ unsafe fn apply_with_avx2<
     const B: usize,
     const P: usize,
     const T: usize,
+    const W: usize,
 >(
     m: &StepMatrices<M, U, B, P>,
-    packed: &PackedBlocks<M, U, T>,
+    packed: &PackedBlocks<M, U, T, W>,
     x: &[f64; P],
     u: &[f64; U],
     out: &mut [f64; P],
-    packed_x: &[f64; T],
-    packed_out: &mut [f64; T],
+    packed_x: &PackedState<T, W>,
+    packed_out: &mut PackedState<T, W>,
 ) {
     apply_body(m, x, u, out);
     let xm: &[f64; M] = x[..M].try_into().expect("leading block");
-    packed_body(packed, xm, packed_x, u, packed_out);
+    // SAFETY: as this function's.
+    unsafe { packed_avx2(packed, xm, packed_x, u, packed_out) };
 }
 
 /// [`lead_body`] compiled for 256-bit vectors.
@@ -361,21 +363,36 @@ fn block_rows<const M: usize, const U: usize, const N: usize>(
 
 /// The trailing blocks of a block lower triangular step packed side by side, without padding:
 /// `T` lanes holding the blocks' rows one after the other (each block a whole number of 2-state
-/// sections). For a chain driven by a leading block computed elsewhere, whose blocks would fill
+/// sections), and `W` linear outputs of the new state ([`super::weighted::PackedOutputs`]'s
+/// sums). For a chain driven by a leading block computed elsewhere, whose blocks would fill
 /// few of the [`LANES`] of a padded layout: it touches fewer vectors, and sums each lane in one
 /// chain of fused multiply-adds (fewer registers; the same bits in every build).
 #[derive(Clone, Debug)]
-pub struct PackedBlocks<const M: usize, const U: usize, const T: usize> {
+pub struct PackedBlocks<const M: usize, const U: usize, const T: usize, const W: usize> {
     rows: BlockStep<M, U, T>,
+    outputs: [[f64; T]; W],
     isa: Isa,
 }
 
-impl<const M: usize, const U: usize, const T: usize> PackedBlocks<M, U, T> {
+/// A state of [`PackedBlocks`]: the blocks' values and the outputs of them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PackedState<const T: usize, const W: usize> {
+    /// The blocks' values.
+    pub x: [f64; T],
+    /// Their outputs.
+    pub y: [f64; W],
+}
+
+impl<const M: usize, const U: usize, const T: usize, const W: usize> PackedBlocks<M, U, T, W> {
     const LAYOUT: () = assert!(T.is_multiple_of(4), "whole 256-bit vectors");
 
     /// The packed layout of the trailing blocks `blocks` of a dense discretisation, in that
-    /// order from lane 0 (lanes after the last block stay zero).
-    pub fn new(d: &impl Dense, blocks: &[Rows]) -> Self {
+    /// order from lane 0 (lanes after the last block stay zero), with the outputs `outputs`.
+    pub fn new(
+        d: &impl Dense,
+        blocks: &[Rows],
+        outputs: &super::weighted::PackedOutputs<W, T>,
+    ) -> Self {
         let () = Self::LAYOUT;
         let mut rows = BlockStep::zero();
         let mut at = 0;
@@ -385,6 +402,7 @@ impl<const M: usize, const U: usize, const T: usize> PackedBlocks<M, U, T> {
         }
         PackedBlocks {
             rows,
+            outputs: *outputs.weights(),
             isa: Isa::detect(),
         }
     }
@@ -397,58 +415,86 @@ impl<const M: usize, const U: usize, const T: usize> PackedBlocks<M, U, T> {
         self
     }
 
-    /// The blocks' new values `out` from the leading block `xm`, their own values `own` and the
-    /// inputs `u`.
+    /// The blocks' new values and their outputs `out` from the leading block `xm`, their own
+    /// values `own` and the inputs `u`.
     #[inline(always)]
-    pub fn apply(&self, xm: &[f64; M], own: &[f64; T], u: &[f64; U], out: &mut [f64; T]) {
+    pub fn apply(
+        &self,
+        xm: &[f64; M],
+        own: &PackedState<T, W>,
+        u: &[f64; U],
+        out: &mut PackedState<T, W>,
+    ) {
         #[cfg(target_arch = "x86_64")]
         match self.isa {
             // SAFETY: `isa` is `Isa::detect()` or was checked by `with_isa`: the CPU has
             // AVX2 and FMA.
-            Isa::Avx2 => unsafe { packed_avx2(self, xm, own, u, out) },
+            Isa::Avx2 => unsafe { packed_of_avx2(self, xm, own, u, out) },
             Isa::Portable => packed_portable(self, xm, own, u, out),
         }
         #[cfg(not(target_arch = "x86_64"))]
-        packed_body(self, xm, own, u, out);
+        packed_portable(self, xm, own, u, out);
     }
 }
 
-/// [`packed_body`] compiled for 256-bit vectors.
+/// [`packed_avx2`] out of line.
 ///
 /// # Safety
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn packed_avx2<const M: usize, const U: usize, const T: usize>(
-    p: &PackedBlocks<M, U, T>,
+unsafe fn packed_of_avx2<const M: usize, const U: usize, const T: usize, const W: usize>(
+    p: &PackedBlocks<M, U, T, W>,
     xm: &[f64; M],
-    own: &[f64; T],
+    own: &PackedState<T, W>,
     u: &[f64; U],
-    out: &mut [f64; T],
+    out: &mut PackedState<T, W>,
 ) {
-    packed_body(p, xm, own, u, out)
+    // SAFETY: as this function's.
+    unsafe { packed_avx2(p, xm, own, u, out) }
+}
+
+/// [`PackedBlocks::apply`] compiled for 256-bit vectors.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn packed_avx2<const M: usize, const U: usize, const T: usize, const W: usize>(
+    p: &PackedBlocks<M, U, T, W>,
+    xm: &[f64; M],
+    own: &PackedState<T, W>,
+    u: &[f64; U],
+    out: &mut PackedState<T, W>,
+) {
+    let sum = packed_rows(p, xm, &own.x, u);
+    // SAFETY: as this function's.
+    out.y = unsafe { super::weighted::packed_avx2(&p.outputs, &sum) };
+    out.x = sum;
 }
 
 /// The portable build of [`PackedBlocks::apply`].
 #[inline(never)]
-fn packed_portable<const M: usize, const U: usize, const T: usize>(
-    p: &PackedBlocks<M, U, T>,
+fn packed_portable<const M: usize, const U: usize, const T: usize, const W: usize>(
+    p: &PackedBlocks<M, U, T, W>,
     xm: &[f64; M],
-    own: &[f64; T],
+    own: &PackedState<T, W>,
     u: &[f64; U],
-    out: &mut [f64; T],
+    out: &mut PackedState<T, W>,
 ) {
-    packed_body(p, xm, own, u, out)
+    let sum = packed_rows(p, xm, &own.x, u);
+    out.y = super::weighted::packed_body(&p.outputs, &sum);
+    out.x = sum;
 }
 
 #[inline(always)]
-fn packed_body<const M: usize, const U: usize, const T: usize>(
-    p: &PackedBlocks<M, U, T>,
+fn packed_rows<const M: usize, const U: usize, const T: usize, const W: usize>(
+    p: &PackedBlocks<M, U, T, W>,
     xm: &[f64; M],
     own: &[f64; T],
     u: &[f64; U],
-    out: &mut [f64; T],
-) {
+) -> [f64; T] {
     // One sum per lane: the constant, the leading block, the inputs, then the lane's own
     // section (the last two on the path from one step to the next).
     let f = &p.rows;
@@ -463,7 +509,7 @@ fn packed_body<const M: usize, const U: usize, const T: usize>(
     for (i, s) in sum.iter_mut().enumerate() {
         *s = f.self_pair[i].mul_add(partner[i], f.self_diag[i].mul_add(own[i], *s));
     }
-    *out = sum;
+    sum
 }
 
 /// `acc += col * x` with one rounding per element (a fused multiply-add, the same bits on every

@@ -113,6 +113,11 @@ impl<const W: usize, const T: usize> PackedOutputs<W, T> {
         self
     }
 
+    /// The weights, per output.
+    pub fn weights(&self) -> &[[f64; T]; W] {
+        &self.weights
+    }
+
     /// The outputs of a packed state.
     #[inline]
     pub fn of(&self, x: &[f64; T]) -> [f64; W] {
@@ -120,11 +125,25 @@ impl<const W: usize, const T: usize> PackedOutputs<W, T> {
         match self.isa {
             // SAFETY: `isa` is `Isa::detect()` or was checked by `with_isa`: the CPU has
             // AVX2 and FMA.
-            Isa::Avx2 => return unsafe { packed_avx2(self, x) },
+            Isa::Avx2 => return unsafe { packed_of_avx2(&self.weights, x) },
             Isa::Portable => {}
         }
-        packed_body(self, x)
+        packed_body(&self.weights, x)
     }
+}
+
+/// [`packed_avx2`] out of line.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn packed_of_avx2<const W: usize, const T: usize>(
+    weights: &[[f64; T]; W],
+    x: &[f64; T],
+) -> [f64; W] {
+    // SAFETY: as this function's.
+    unsafe { packed_avx2(weights, x) }
 }
 
 /// [`packed_body`] in 256-bit vectors: one vector of partial sums per output (written out: the
@@ -134,8 +153,9 @@ impl<const W: usize, const T: usize> PackedOutputs<W, T> {
 /// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn packed_avx2<const W: usize, const T: usize>(
-    w: &PackedOutputs<W, T>,
+#[inline]
+pub(crate) unsafe fn packed_avx2<const W: usize, const T: usize>(
+    weights: &[[f64; T]; W],
     x: &[f64; T],
 ) -> [f64; W] {
     use std::arch::x86_64::*;
@@ -143,7 +163,7 @@ unsafe fn packed_avx2<const W: usize, const T: usize>(
     for (k, v) in x.chunks_exact(4).enumerate() {
         // SAFETY: `v` and each weights' `4 * k..4 * k + 4` are four values in bounds.
         let v = unsafe { _mm256_loadu_pd(v.as_ptr()) };
-        for (part, weights) in parts.iter_mut().zip(&w.weights) {
+        for (part, weights) in parts.iter_mut().zip(weights) {
             let c = unsafe { _mm256_loadu_pd(weights[4 * k..4 * k + 4].as_ptr()) };
             *part = _mm256_fmadd_pd(c, v, *part);
         }
@@ -157,8 +177,11 @@ unsafe fn packed_avx2<const W: usize, const T: usize>(
 
 /// Four partial sums per output, lane `i` into `i % 4`, added pairwise.
 #[inline(always)]
-fn packed_body<const W: usize, const T: usize>(w: &PackedOutputs<W, T>, x: &[f64; T]) -> [f64; W] {
-    w.weights.map(|weights| {
+pub(crate) fn packed_body<const W: usize, const T: usize>(
+    weights: &[[f64; T]; W],
+    x: &[f64; T],
+) -> [f64; W] {
+    weights.map(|weights| {
         let mut part = [0.0; 4];
         for (c, v) in weights.chunks_exact(4).zip(x.chunks_exact(4)) {
             for ((p, c), v) in part.iter_mut().zip(c).zip(v) {

@@ -55,7 +55,9 @@ type Packed = [f64; STATES];
 /// road inputs, their rates and the constant: `discretize`).
 const INPUT_CHAIN: usize = 4 * (2 * 2 + 1);
 /// The chain's rows of one step, in its packed layout.
-pub type HandStep = step_matrices::PackedBlocks<MECH, HERMITE, STATES>;
+pub type HandStep = step_matrices::PackedBlocks<MECH, HERMITE, STATES, CHANNELS>;
+/// The chain's state: the filters' states and the weighted channels of them.
+type State = step_matrices::PackedState<STATES, CHANNELS>;
 type Weights = weighted::PackedOutputs<CHANNELS, STATES>;
 
 /// Step lengths whose vehicle-acceleration part is held at once (rides at varying speed);
@@ -72,6 +74,8 @@ pub struct ChainPlant {
     /// the handlebar's `a_x`).
     accel_column: nalgebra::DVector<f64>,
     wh: StateSpace,
+    /// The channels' weights.
+    weights: Weights,
 }
 
 impl ChainPlant {
@@ -91,6 +95,7 @@ impl ChainPlant {
             step: params.step,
             accel_column: coupled_accel_column_with(mech, &FILTERS),
             wh: state_space(Weighting::Wh),
+            weights: weights(params),
         }
     }
 
@@ -133,10 +138,13 @@ impl ChainPlant {
             &s.a, &s.b, &s.bd, &s.bc, MECH, h, levels, main, main_n,
         );
         match rows {
-            Some(rows) => rows.iter().map(|d| HandStep::new(d, &self.rows)).collect(),
+            Some(rows) => rows
+                .iter()
+                .map(|d| HandStep::new(d, &self.rows, &self.weights))
+                .collect(),
             None => discretize_ladder(&s.a, &s.b, &s.bd, &s.bc, h, levels)
                 .iter()
-                .map(|d| HandStep::new(d, &self.rows))
+                .map(|d| HandStep::new(d, &self.rows, &self.weights))
                 .collect(),
         }
     }
@@ -144,13 +152,16 @@ impl ChainPlant {
     /// The chain's rows of a step of length `h` in `mode`.
     pub fn step(&self, mode: ContactMode, h: f64) -> HandStep {
         let s = &self.systems[mode.index()];
-        HandStep::new(&discretize(&s.a, &s.b, &s.bd, &s.bc, h), &self.rows)
+        HandStep::new(
+            &discretize(&s.a, &s.b, &s.bd, &s.bc, h),
+            &self.rows,
+            &self.weights,
+        )
     }
 }
 
 /// The weights of the two filters' outputs in the handlebar z and x channels, per lane.
-fn weights(plant: &Plant) -> Weights {
-    let p = &plant.params;
+fn weights(p: &Params) -> Weights {
     let channel = [[1.0, p.hands.x - p.x_cg], [0.0, -(p.hands.z - p.z_cg)]];
     let mut rows = [[0.0; STATES]; CHANNELS];
     for (b, (w, _)) in FILTERS.iter().enumerate() {
@@ -176,10 +187,10 @@ struct ChainAccel {
 #[derive(Clone, Debug)]
 pub struct HandChain {
     weights: Weights,
-    /// The filters' states.
-    x: Box<Packed>,
-    /// Where a step writes the filters' next states; swapped with `x` (pointers only).
-    next: Box<Packed>,
+    /// The filters' states and their channels.
+    x: Box<State>,
+    /// Where a step writes the next state; swapped with `x` (pointers only).
+    next: Box<State>,
     rms: Rms,
     /// State of `Wh` of the vehicle acceleration, and whether it is not zero.
     accel_filter: [f64; WD_ORDER],
@@ -197,9 +208,15 @@ impl HandChain {
         let mut rms = Rms::new(plant.params.step);
         rms.push([0.0; CHANNELS]);
         HandChain {
-            weights: weights(plant),
-            x: Box::new([0.0; STATES]),
-            next: Box::new([0.0; STATES]),
+            weights: weights(&plant.params),
+            x: Box::new(State {
+                x: [0.0; STATES],
+                y: [0.0; CHANNELS],
+            }),
+            next: Box::new(State {
+                x: [0.0; STATES],
+                y: [0.0; CHANNELS],
+            }),
             rms,
             accel_filter: [0.0; WD_ORDER],
             accel_active: false,
@@ -252,9 +269,10 @@ impl HandChain {
             .entry((mode, key))
             .or_insert_with(|| Box::new(chain.accel(mode, key)));
         if accel != 0.0 {
-            for (x, g) in self.next.iter_mut().zip(&s.blocks) {
+            for (x, g) in self.next.x.iter_mut().zip(&s.blocks) {
                 *x += g * accel;
             }
+            self.next.y = self.weights.of(&self.next.x);
         }
         self.accel_active = s.filter.advance(&mut self.accel_filter, accel);
     }
@@ -283,7 +301,7 @@ impl HandChain {
     /// its own), then the metrics.
     pub fn save(&self, e: &mut Encoder) {
         let mut padded = [0.0; BLOCKS * LANES];
-        for (b, block) in self.x.chunks_exact(ORDER).enumerate() {
+        for (b, block) in self.x.x.chunks_exact(ORDER).enumerate() {
             padded[b * LANES..b * LANES + ORDER].copy_from_slice(block);
         }
         e.f64s(&padded);
@@ -301,9 +319,10 @@ impl HandChain {
         {
             return Err("FMU state: hand-arm filters do not fit this model".into());
         }
-        for (b, block) in self.x.chunks_exact_mut(ORDER).enumerate() {
+        for (b, block) in self.x.x.chunks_exact_mut(ORDER).enumerate() {
             block.copy_from_slice(&filters[b * LANES..b * LANES + ORDER]);
         }
+        self.x.y = self.weights.of(&self.x.x);
         self.rms.load(d)?;
         let accel = d.f64s(WD_ORDER)?;
         if accel.len() != WD_ORDER || !accel.iter().all(|v| v.is_finite()) {
@@ -321,7 +340,7 @@ impl HandChain {
     /// -0.0 into +0.0).
     #[inline(always)]
     fn channels(&self) -> [f64; CHANNELS] {
-        let mut aw = self.weights.of(&self.x);
+        let mut aw = self.x.y;
         if self.accel_active {
             aw[X] += self
                 .wh_c
