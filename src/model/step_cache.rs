@@ -106,8 +106,19 @@ impl StepCache {
     /// master's fixed off-grid step reuses the same few matrices however long the ride. The
     /// matrices are those of the resolved length itself, so they never depend on which of the
     /// nearly equal lengths came first (a restored state continues bit-identically).
-    #[inline]
+    #[inline(always)]
     pub fn get(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &Step {
+        // The internal step itself, made: found at once.
+        let at = mode.index() * (PARTS as usize + 1) + PARTS as usize;
+        if h == plant.params.step && self.parts[at].is_some() {
+            return self.parts[at].as_deref().expect("checked");
+        }
+        self.get_other(plant, mode, h)
+    }
+
+    /// [`StepCache::get`] for every other length, and the internal step the first time.
+    #[inline(never)]
+    fn get_other(&mut self, plant: &Plant, mode: ContactMode, h: f64) -> &Step {
         // The internal step and its halvings compare exactly (scaling by 2 is exact): no
         // division on the common paths.
         let mut halved = plant.params.step;
