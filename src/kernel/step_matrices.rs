@@ -134,8 +134,9 @@ impl<const M: usize, const U: usize, const B: usize, const P: usize> StepMatrice
     }
 
     /// [`StepMatrices::apply`], and `packed` applied to the leading block of `x` as
-    /// [`PackedBlocks::apply`] does (`packed_x` to `packed_out`), in one go: each gives the same
-    /// bits as alone, and the inputs are loaded once for both.
+    /// [`PackedBlocks::apply`] does (`packed_x` to `packed_out`, returning the outputs of
+    /// `packed_x`), in one go: each gives the same bits as alone, and the inputs are loaded
+    /// once for both.
     #[inline(always)]
     pub fn apply_with<const T: usize, const W: usize>(
         &self,
@@ -143,9 +144,9 @@ impl<const M: usize, const U: usize, const B: usize, const P: usize> StepMatrice
         x: &[f64; P],
         u: &[f64; U],
         out: &mut [f64; P],
-        packed_x: &PackedState<T, W>,
-        packed_out: &mut PackedState<T, W>,
-    ) {
+        packed_x: &[f64; T],
+        packed_out: &mut [f64; T],
+    ) -> [f64; W] {
         #[cfg(target_arch = "x86_64")]
         match self.isa {
             // SAFETY: as in `apply` (every build of `packed` gives the same bits).
@@ -153,14 +154,14 @@ impl<const M: usize, const U: usize, const B: usize, const P: usize> StepMatrice
             Isa::Portable => {
                 apply_portable(self, x, u, out);
                 let xm: &[f64; M] = x[..M].try_into().expect("leading block");
-                packed_portable(packed, xm, packed_x, u, packed_out);
+                packed_portable(packed, xm, packed_x, u, packed_out)
             }
         }
         #[cfg(not(target_arch = "x86_64"))]
         {
             apply_body(self, x, u, out);
             let xm: &[f64; M] = x[..M].try_into().expect("leading block");
-            packed_portable(packed, xm, packed_x, u, packed_out);
+            packed_portable(packed, xm, packed_x, u, packed_out)
         }
     }
 
@@ -227,13 +228,13 @@ unsafe fn apply_with_avx2<
     x: &[f64; P],
     u: &[f64; U],
     out: &mut [f64; P],
-    packed_x: &PackedState<T, W>,
-    packed_out: &mut PackedState<T, W>,
-) {
+    packed_x: &[f64; T],
+    packed_out: &mut [f64; T],
+) -> [f64; W] {
     apply_body(m, x, u, out);
     let xm: &[f64; M] = x[..M].try_into().expect("leading block");
     // SAFETY: as this function's.
-    unsafe { packed_avx2(packed, xm, packed_x, u, packed_out) };
+    unsafe { packed_avx2(packed, xm, packed_x, u, packed_out) }
 }
 
 /// [`lead_body`] compiled for 256-bit vectors.
@@ -363,8 +364,8 @@ fn block_rows<const M: usize, const U: usize, const N: usize>(
 
 /// The trailing blocks of a block lower triangular step packed side by side, without padding:
 /// `T` lanes holding the blocks' rows one after the other (each block a whole number of 2-state
-/// sections), and `W` linear outputs of the new state ([`super::weighted::PackedOutputs`]'s
-/// sums). For a chain driven by a leading block computed elsewhere, whose blocks would fill
+/// sections), and `W` linear outputs of the state a step starts from
+/// ([`super::weighted::PackedOutputs`]'s sums: ready early, off the step's long path). For a chain driven by a leading block computed elsewhere, whose blocks would fill
 /// few of the [`LANES`] of a padded layout: it touches fewer vectors, and sums each lane in one
 /// chain of fused multiply-adds (fewer registers; the same bits in every build).
 #[derive(Clone, Debug)]
@@ -372,15 +373,6 @@ pub struct PackedBlocks<const M: usize, const U: usize, const T: usize, const W:
     rows: BlockStep<M, U, T>,
     outputs: [[f64; T]; W],
     isa: Isa,
-}
-
-/// A state of [`PackedBlocks`]: the blocks' values and the outputs of them.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PackedState<const T: usize, const W: usize> {
-    /// The blocks' values.
-    pub x: [f64; T],
-    /// Their outputs.
-    pub y: [f64; W],
 }
 
 impl<const M: usize, const U: usize, const T: usize, const W: usize> PackedBlocks<M, U, T, W> {
@@ -415,16 +407,16 @@ impl<const M: usize, const U: usize, const T: usize, const W: usize> PackedBlock
         self
     }
 
-    /// The blocks' new values and their outputs `out` from the leading block `xm`, their own
-    /// values `own` and the inputs `u`.
+    /// The blocks' new values `out` from the leading block `xm`, their own values `own` and
+    /// the inputs `u`; returns the outputs of `own`.
     #[inline(always)]
     pub fn apply(
         &self,
         xm: &[f64; M],
-        own: &PackedState<T, W>,
+        own: &[f64; T],
         u: &[f64; U],
-        out: &mut PackedState<T, W>,
-    ) {
+        out: &mut [f64; T],
+    ) -> [f64; W] {
         #[cfg(target_arch = "x86_64")]
         match self.isa {
             // SAFETY: `isa` is `Isa::detect()` or was checked by `with_isa`: the CPU has
@@ -433,7 +425,7 @@ impl<const M: usize, const U: usize, const T: usize, const W: usize> PackedBlock
             Isa::Portable => packed_portable(self, xm, own, u, out),
         }
         #[cfg(not(target_arch = "x86_64"))]
-        packed_portable(self, xm, own, u, out);
+        packed_portable(self, xm, own, u, out)
     }
 }
 
@@ -446,10 +438,10 @@ impl<const M: usize, const U: usize, const T: usize, const W: usize> PackedBlock
 unsafe fn packed_of_avx2<const M: usize, const U: usize, const T: usize, const W: usize>(
     p: &PackedBlocks<M, U, T, W>,
     xm: &[f64; M],
-    own: &PackedState<T, W>,
+    own: &[f64; T],
     u: &[f64; U],
-    out: &mut PackedState<T, W>,
-) {
+    out: &mut [f64; T],
+) -> [f64; W] {
     // SAFETY: as this function's.
     unsafe { packed_avx2(p, xm, own, u, out) }
 }
@@ -464,14 +456,14 @@ unsafe fn packed_of_avx2<const M: usize, const U: usize, const T: usize, const W
 unsafe fn packed_avx2<const M: usize, const U: usize, const T: usize, const W: usize>(
     p: &PackedBlocks<M, U, T, W>,
     xm: &[f64; M],
-    own: &PackedState<T, W>,
+    own: &[f64; T],
     u: &[f64; U],
-    out: &mut PackedState<T, W>,
-) {
-    let sum = packed_rows(p, xm, &own.x, u);
+    out: &mut [f64; T],
+) -> [f64; W] {
     // SAFETY: as this function's.
-    out.y = unsafe { super::weighted::packed_avx2(&p.outputs, &sum) };
-    out.x = sum;
+    let y = unsafe { super::weighted::packed_avx2(&p.outputs, own) };
+    *out = packed_rows(p, xm, own, u);
+    y
 }
 
 /// The portable build of [`PackedBlocks::apply`].
@@ -479,13 +471,13 @@ unsafe fn packed_avx2<const M: usize, const U: usize, const T: usize, const W: u
 fn packed_portable<const M: usize, const U: usize, const T: usize, const W: usize>(
     p: &PackedBlocks<M, U, T, W>,
     xm: &[f64; M],
-    own: &PackedState<T, W>,
+    own: &[f64; T],
     u: &[f64; U],
-    out: &mut PackedState<T, W>,
-) {
-    let sum = packed_rows(p, xm, &own.x, u);
-    out.y = super::weighted::packed_body(&p.outputs, &sum);
-    out.x = sum;
+    out: &mut [f64; T],
+) -> [f64; W] {
+    let y = super::weighted::packed_body(&p.outputs, own);
+    *out = packed_rows(p, xm, own, u);
+    y
 }
 
 #[inline(always)]

@@ -56,8 +56,6 @@ type Packed = [f64; STATES];
 const INPUT_CHAIN: usize = 4 * (2 * 2 + 1);
 /// The chain's rows of one step, in its packed layout.
 pub type HandStep = step_matrices::PackedBlocks<MECH, HERMITE, STATES, CHANNELS>;
-/// The chain's state: the filters' states and the weighted channels of them.
-type State = step_matrices::PackedState<STATES, CHANNELS>;
 type Weights = weighted::PackedOutputs<CHANNELS, STATES>;
 
 /// Step lengths whose vehicle-acceleration part is held at once (rides at varying speed);
@@ -187,10 +185,13 @@ struct ChainAccel {
 #[derive(Clone, Debug)]
 pub struct HandChain {
     weights: Weights,
-    /// The filters' states and their channels.
-    x: Box<State>,
-    /// Where a step writes the next state; swapped with `x` (pointers only).
-    next: Box<State>,
+    /// The filters' states.
+    x: Box<Packed>,
+    /// Where a step writes the filters' next states; swapped with `x` (pointers only).
+    next: Box<Packed>,
+    /// A grid sample of the channels of `x` is due (taken by the next step, which computes
+    /// them off its long path, or when read).
+    pending: bool,
     rms: Rms,
     /// State of `Wh` of the vehicle acceleration, and whether it is not zero.
     accel_filter: [f64; WD_ORDER],
@@ -209,14 +210,9 @@ impl HandChain {
         rms.push([0.0; CHANNELS]);
         HandChain {
             weights: weights(&plant.params),
-            x: Box::new(State {
-                x: [0.0; STATES],
-                y: [0.0; CHANNELS],
-            }),
-            next: Box::new(State {
-                x: [0.0; STATES],
-                y: [0.0; CHANNELS],
-            }),
+            x: Box::new([0.0; STATES]),
+            next: Box::new([0.0; STATES]),
+            pending: false,
             rms,
             accel_filter: [0.0; WD_ORDER],
             accel_active: false,
@@ -237,7 +233,13 @@ impl HandChain {
         hermite: &[f64; HERMITE],
         next: &mut Padded,
     ) {
-        main.apply_with(step, x, hermite, next, &self.x, &mut self.next);
+        let aw = main.apply_with(step, x, hermite, next, &self.x, &mut self.next);
+        if self.pending {
+            // The sample due at the grid point this piece starts from (a step rejected for a
+            // contact change leaves the state, and so the sample, as it was).
+            self.pending = false;
+            self.rms.push(self.with_accel(aw));
+        }
     }
 
     /// Takes the states of the last [`HandChain::step`], a piece of length `len` in `mode` at
@@ -269,10 +271,9 @@ impl HandChain {
             .entry((mode, key))
             .or_insert_with(|| Box::new(chain.accel(mode, key)));
         if accel != 0.0 {
-            for (x, g) in self.next.x.iter_mut().zip(&s.blocks) {
+            for (x, g) in self.next.iter_mut().zip(&s.blocks) {
                 *x += g * accel;
             }
-            self.next.y = self.weights.of(&self.next.x);
         }
         self.accel_active = s.filter.advance(&mut self.accel_filter, accel);
     }
@@ -281,13 +282,26 @@ impl HandChain {
     /// is taken there.
     #[inline(always)]
     pub fn grid_point(&mut self) {
-        self.rms.push(self.channels());
+        if self.pending {
+            // Two grid points without a step between (a piece too short to take).
+            self.rms.push(self.channels());
+        }
+        self.pending = true;
+    }
+
+    /// The r.m.s. integrals with the sample due, if any.
+    fn rms_now(&self) -> Rms {
+        let mut rms = self.rms.clone();
+        if self.pending {
+            rms.push(self.channels());
+        }
+        rms
     }
 
     /// The ISO 5349-1 results now, `off_grid` seconds after the last grid point.
     pub fn results(&self, off_grid: f64) -> HandsIso {
         let aw = self.channels();
-        let rms = self.rms.rms_with_tail(aw, off_grid);
+        let rms = self.rms_now().rms_with_tail(aw, off_grid);
         HandsIso {
             ahw_x: aw[X],
             ahw_z: aw[Z],
@@ -301,11 +315,11 @@ impl HandChain {
     /// its own), then the metrics.
     pub fn save(&self, e: &mut Encoder) {
         let mut padded = [0.0; BLOCKS * LANES];
-        for (b, block) in self.x.x.chunks_exact(ORDER).enumerate() {
+        for (b, block) in self.x.chunks_exact(ORDER).enumerate() {
             padded[b * LANES..b * LANES + ORDER].copy_from_slice(block);
         }
         e.f64s(&padded);
-        self.rms.save(e);
+        self.rms_now().save(e);
         e.f64s(&self.accel_filter);
     }
 
@@ -319,10 +333,10 @@ impl HandChain {
         {
             return Err("FMU state: hand-arm filters do not fit this model".into());
         }
-        for (b, block) in self.x.x.chunks_exact_mut(ORDER).enumerate() {
+        for (b, block) in self.x.chunks_exact_mut(ORDER).enumerate() {
             block.copy_from_slice(&filters[b * LANES..b * LANES + ORDER]);
         }
-        self.x.y = self.weights.of(&self.x.x);
+        self.pending = false;
         self.rms.load(d)?;
         let accel = d.f64s(WD_ORDER)?;
         if accel.len() != WD_ORDER || !accel.iter().all(|v| v.is_finite()) {
@@ -340,7 +354,12 @@ impl HandChain {
     /// -0.0 into +0.0).
     #[inline(always)]
     fn channels(&self) -> [f64; CHANNELS] {
-        let mut aw = self.x.y;
+        self.with_accel(self.weights.of(&self.x))
+    }
+
+    /// The channels `aw` of the filters' state with `Wh` of the vehicle acceleration.
+    #[inline(always)]
+    fn with_accel(&self, mut aw: [f64; CHANNELS]) -> [f64; CHANNELS] {
         if self.accel_active {
             aw[X] += self
                 .wh_c
