@@ -17,6 +17,7 @@ use super::{Isa, Lanes, LANES};
 /// transition is block diagonal with 2x2 blocks: lane `i` sees itself (`self_diag`) and its
 /// section partner `i ^ 1` (`self_pair`) only.
 #[derive(Clone, Debug)]
+#[repr(align(64))]
 struct BlockStep<const M: usize, const U: usize, const N: usize = LANES> {
     from_lead: [[f64; N]; M],
     from_input: [[f64; N]; U],
