@@ -56,7 +56,7 @@ type Packed = [f64; STATES];
 /// road inputs, their rates and the constant: `discretize`).
 const INPUT_CHAIN: usize = 4 * (2 * 2 + 1);
 /// The chain's rows of one step, in its packed layout.
-pub type HandStep = step_matrices::PackedBlocks<MECH, HERMITE, STATES>;
+pub type HandStep = step_matrices::PackedBlocks<MECH, HERMITE, STATES, CHANNELS>;
 type Weights = weighted::PackedOutputs<CHANNELS, STATES>;
 
 /// Step lengths whose vehicle-acceleration part is held at once (rides at varying speed);
@@ -76,6 +76,8 @@ pub struct ChainPlant {
     /// Every mode's system, dense in a padded layout (mechanics, then each filter, [`LANES`]
     /// values each), for the pieces of a located contact change.
     dense: [DenseSystem<DENSE>; ContactMode::COUNT],
+    /// The channels' weights.
+    weights: Weights,
 }
 
 /// Length of the chain's padded layout for [`DenseSystem`].
@@ -108,6 +110,7 @@ impl ChainPlant {
             accel_column,
             wh: state_space(Weighting::Wh),
             dense,
+            weights: weights(params),
         }
     }
 
@@ -150,10 +153,13 @@ impl ChainPlant {
             &s.a, &s.b, &s.bd, &s.bc, MECH, h, levels, main, main_n,
         );
         match rows {
-            Some(rows) => rows.iter().map(|d| HandStep::new(d, &self.rows)).collect(),
+            Some(rows) => rows
+                .iter()
+                .map(|d| HandStep::new(d, &self.rows, &self.weights))
+                .collect(),
             None => discretize_ladder(&s.a, &s.b, &s.bd, &s.bc, h, levels)
                 .iter()
-                .map(|d| HandStep::new(d, &self.rows))
+                .map(|d| HandStep::new(d, &self.rows, &self.weights))
                 .collect(),
         }
     }
@@ -161,13 +167,16 @@ impl ChainPlant {
     /// The chain's rows of a step of length `h` in `mode`.
     pub fn step(&self, mode: ContactMode, h: f64) -> HandStep {
         let s = &self.systems[mode.index()];
-        HandStep::new(&discretize(&s.a, &s.b, &s.bd, &s.bc, h), &self.rows)
+        HandStep::new(
+            &discretize(&s.a, &s.b, &s.bd, &s.bc, h),
+            &self.rows,
+            &self.weights,
+        )
     }
 }
 
 /// The weights of the two filters' outputs in the handlebar z and x channels, per lane.
-fn weights(plant: &Plant) -> Weights {
-    let p = &plant.params;
+fn weights(p: &Params) -> Weights {
     let channel = [[1.0, p.hands.x - p.x_cg], [0.0, -(p.hands.z - p.z_cg)]];
     let mut rows = [[0.0; STATES]; CHANNELS];
     for (b, (w, _)) in FILTERS.iter().enumerate() {
@@ -197,6 +206,9 @@ pub struct HandChain {
     x: Box<Packed>,
     /// Where a step writes the filters' next states; swapped with `x` (pointers only).
     next: Box<Packed>,
+    /// A grid sample of the channels of `x` is due (taken by the next step, which computes
+    /// them off its long path, or when read).
+    pending: bool,
     rms: Rms,
     /// State of `Wh` of the vehicle acceleration, and whether it is not zero.
     accel_filter: [f64; WD_ORDER],
@@ -214,9 +226,10 @@ impl HandChain {
         let mut rms = Rms::new(plant.params.step);
         rms.push([0.0; CHANNELS]);
         HandChain {
-            weights: weights(plant),
+            weights: weights(&plant.params),
             x: Box::new([0.0; STATES]),
             next: Box::new([0.0; STATES]),
+            pending: false,
             rms,
             accel_filter: [0.0; WD_ORDER],
             accel_active: false,
@@ -237,7 +250,13 @@ impl HandChain {
         hermite: &[f64; HERMITE],
         next: &mut Padded,
     ) {
-        main.apply_with(step, x, hermite, next, &self.x, &mut self.next);
+        let aw = main.apply_with(step, x, hermite, next, &self.x, &mut self.next);
+        if self.pending {
+            // The sample due at the grid point this piece starts from (a step rejected for a
+            // contact change leaves the state, and so the sample, as it was).
+            self.pending = false;
+            self.rms.push(self.with_accel(aw));
+        }
     }
 
     /// The filters' states after a piece of a located contact change (any length `len`, in
@@ -252,6 +271,10 @@ impl HandChain {
         road: &contact_events::Road,
         len: f64,
     ) {
+        if self.pending {
+            self.pending = false;
+            self.rms.push(self.channels());
+        }
         let mut x = [0.0; DENSE];
         x[..MECH].copy_from_slice(&mech[..MECH]);
         for b in 0..BLOCKS {
@@ -305,13 +328,26 @@ impl HandChain {
     /// is taken there.
     #[inline(always)]
     pub fn grid_point(&mut self) {
-        self.rms.push(self.channels());
+        if self.pending {
+            // Two grid points without a step between (a piece too short to take).
+            self.rms.push(self.channels());
+        }
+        self.pending = true;
+    }
+
+    /// The r.m.s. integrals with the sample due, if any.
+    fn rms_now(&self) -> Rms {
+        let mut rms = self.rms.clone();
+        if self.pending {
+            rms.push(self.channels());
+        }
+        rms
     }
 
     /// The ISO 5349-1 results now, `off_grid` seconds after the last grid point.
     pub fn results(&self, off_grid: f64) -> HandsIso {
         let aw = self.channels();
-        let rms = self.rms.rms_with_tail(aw, off_grid);
+        let rms = self.rms_now().rms_with_tail(aw, off_grid);
         HandsIso {
             ahw_x: aw[X],
             ahw_z: aw[Z],
@@ -329,7 +365,7 @@ impl HandChain {
             padded[b * LANES..b * LANES + ORDER].copy_from_slice(block);
         }
         e.f64s(&padded);
-        self.rms.save(e);
+        self.rms_now().save(e);
         e.f64s(&self.accel_filter);
     }
 
@@ -346,6 +382,7 @@ impl HandChain {
         for (b, block) in self.x.chunks_exact_mut(ORDER).enumerate() {
             block.copy_from_slice(&filters[b * LANES..b * LANES + ORDER]);
         }
+        self.pending = false;
         self.rms.load(d)?;
         let accel = d.f64s(WD_ORDER)?;
         if accel.len() != WD_ORDER || !accel.iter().all(|v| v.is_finite()) {
@@ -363,7 +400,12 @@ impl HandChain {
     /// -0.0 into +0.0).
     #[inline(always)]
     fn channels(&self) -> [f64; CHANNELS] {
-        let mut aw = self.weights.of(&self.x);
+        self.with_accel(self.weights.of(&self.x))
+    }
+
+    /// The channels `aw` of the filters' state with `Wh` of the vehicle acceleration.
+    #[inline(always)]
+    fn with_accel(&self, mut aw: [f64; CHANNELS]) -> [f64; CHANNELS] {
         if self.accel_active {
             aw[X] += self
                 .wh_c
