@@ -184,3 +184,65 @@ fn twenty_seconds_of_bc_match_the_reference() {
         );
     }
 }
+
+/// Pairs of contact changes of one tyre inside one internal step (a flight or a touch that
+/// begins and ends there: what a check at the pieces' ends alone would miss).
+fn changes_inside_a_step(changes: &[reference::ContactChange], step: f64) -> usize {
+    (0..2)
+        .map(|wheel| {
+            let own: Vec<_> = changes.iter().filter(|c| c.wheel == wheel).collect();
+            own.windows(2)
+                .filter(|w| (w[0].t / step).floor() == (w[1].t / step).floor())
+                .count()
+        })
+        .sum()
+}
+
+/// With an internal step of 10 ms some flights and touches begin and end inside one step, the
+/// piece in the same mode at both ends: the screen of `contact_screen` finds every one, to
+/// 1e-6 s of the reference. Communication steps of a quarter step (whole ticks) and one step.
+#[test]
+fn short_flights_inside_a_step_are_found() {
+    let mut hidden = 0;
+    let stiff = Some(3.5e5);
+    for (phi0, kmh, tire_k) in [
+        (BC, 20.0, stiff),
+        (CD, 10.0, None),
+        (CD, 25.0, stiff),
+        (DE, 25.0, stiff),
+    ] {
+        let mut p = params(phi0);
+        p.step = 1e-2;
+        if let Some(k) = tire_k {
+            p.tire_k = k;
+        }
+        let speed = kmh / 3.6;
+        let table = TableRoad::new(&p, speed);
+        let s = Scooter::new(&p);
+        for comm in [Some(p.step / 4.0), None] {
+            let times = points(comm, 2.0);
+            let (out, changes) = fmu(&p, speed, &times);
+            let sampled = SampledRoad::new(&table, knots(&p, &times));
+            let r = ride(&s, &sampled, &times, Tolerance::default());
+            let inside = changes_inside_a_step(&r.changes, p.step);
+            hidden += inside;
+            let ec = change_error(&changes, &r.changes);
+            let e = feet_error(&out, &r.feet, &r.feet);
+            println!(
+                "phi0 {phi0:.0e} {kmh} km/h tyre {tire_k:?} comm {comm:?}: {} changes ({inside} \
+                 in pairs inside a step), within {ec:.1e} s; feet {e:.1e}",
+                r.changes.len()
+            );
+            assert_eq!(changes.len(), r.changes.len(), "contact changes located");
+            assert!(
+                ec < 1e-6,
+                "a contact change {ec:.1e} s from the reference's"
+            );
+            assert!(e < 1e-5, "feet accelerations {e:.2e} from the reference");
+        }
+    }
+    assert!(
+        hidden >= 8,
+        "only {hidden} pairs inside a step: the test sees too few"
+    );
+}

@@ -3,8 +3,9 @@
 //! recorded once; a change of any output bit in any of these rides fails here. Refactoring
 //! must leave them as they are; a deliberate change of the model must record them again.
 //! The rides with tyre lift-off were recorded again when contact changes became events
-//! located inside their pieces (`docs/model.md#contact-events`); the linear-tyre ride kept its
-//! digest.
+//! located inside their pieces, and again when the contact screen began to find changes that
+//! begin and end inside one piece (`docs/model.md#contact-events`); the linear-tyre ride kept
+//! its digest.
 //!
 //! The outputs are named in a fixed list below, so that a new output does not change the
 //! digests of the old ones.
@@ -165,7 +166,7 @@ fn default_ab_road_20_s_at_1_ms() {
     let digest = ride(&f, 1e-3, 20_000, |_, _| {});
     assert_eq!(
         digest,
-        "ea60802196ff2a7dd2ec9d10a40eaa0c9f861395d595cccb60bd2d4dfe3e17f2"
+        "2967452a2c79102a8beaae6adce3e8ef85fc1460fa44673bc1fde25dda1ef67a"
     );
 }
 
@@ -177,7 +178,7 @@ fn cd_road_with_lift_off_10_s_at_0_37_ms() {
     let digest = ride(&f, 0.37e-3, 27_027, |_, _| {});
     assert_eq!(
         digest,
-        "3dcb3561aa10134371042c3cdeae05d0ae6a3cad45923dbebd1095dc02ece77a"
+        "0cfbdead78a6611a8a1099570062f1a973213f642d1c2f2d19f879cbdf22fc90"
     );
 }
 
@@ -223,7 +224,7 @@ fn external_road_with_input_derivatives_and_varying_speed() {
     let digest = ride(&f, 5e-3, 2_000, bumps_at_varying_speed);
     assert_eq!(
         digest,
-        "5af09b9971eaebf677b3b769c5ca1e41741c21b3d22859afd0931b22a24a3a55"
+        "57fea1b1986d7f7889733a629a523789ca1ad22ec8647ee15a0f065749bc87c9"
     );
     let f = Fmu::new("golden_external_kinematics");
     set(&f, "road.phi0", 0.0);
@@ -249,7 +250,7 @@ fn non_default_parameters_bc_road_10_s_at_5_ms() {
     let digest = ride(&f, 5e-3, 2_000, |_, _| {});
     assert_eq!(
         digest,
-        "f5bd8228e415dda033009df59a89f8671949fc808fe7fa29c14542938f591248"
+        "b69d2d86f435e1530b70d4d3b6e7239e84bf51bd9881034f9811ca8f215871da"
     );
 }
 
@@ -283,12 +284,12 @@ fn hand_arm_outputs_in_the_golden_rides() {
     assert_eq!(f.set_integer("road.seed", 7), fmi2OK);
     digests.push(ride_hashing(&f, HANDS, 5e-3, 2_000, |_, _| {}));
     let want: [&str; 6] = [
-        "d53d8526c9823d06081639b7416dea77a1808d7782558c1b9c56a421d2a357ac",
-        "a52700ff831d9acea6faad720924142cb91d8f6f6437077b3b5126eb6718f3ac",
-        "f0d03f248e816ff9d304701201ab9852a883e6e0d67a9293cc6d3a81545ef125",
-        "356facbe55866af66b5155ad36e57f3d119df135c8a62c644b4c4c4bbf13a722",
-        "31067ed080b2c365f8812d59d9deff24730e9d1dbcf89f6f044bcf82ab44737f",
-        "419d459e9c52a8110493a2a95ba79b10c5cfcebd9f0a93d230fd79eecddb6509",
+        "dd3fdcbcd7d3e975a5aa6345d7c8105a96361c7149842cf22b8d853ea53b0474",
+        "776494ae15dc87f271f6e9adbaa10310fcf61520de11d87904db1a430952b80a",
+        "c128ace8932220fb1c9e3b2869d728b705295d07cabe5fc26de55c7118ca8904",
+        "73cf6b60ae000e82f6e56652859cfb40bcb20339328df45a5af2470ba32936a3",
+        "c02c5867323b4d69962b5e510862435eaba7eb3a3c1e6bfca7dcd5573af53226",
+        "0a1270c5fdb4e9b46731d8aac2f148172de0b18c37121af53de81a705dd263b9",
     ];
     assert_eq!(digests, want);
 }

@@ -9,6 +9,7 @@
 //! before AVX2) the portable build still rounds once per operation, through a slower software
 //! `fma`.
 
+pub mod affine;
 pub mod step_matrices;
 pub mod weighted;
 

@@ -97,14 +97,22 @@ impl<const M: usize, const U: usize, const B: usize, const P: usize> StepMatrice
     /// whose trailing blocks are `blocks`; entries of a trailing block's own rows outside its
     /// 2x2 sections are dropped (they must be zeros up to rounding).
     pub fn new(d: &impl Dense, blocks: &[Rows; B]) -> Self {
+        Self::with_outputs(d, Rows { start: 0, len: 0 }, blocks)
+    }
+
+    /// [`StepMatrices::new`] with the rows `outputs` of `d` as outputs of the step in the
+    /// leading block's lanes after its `M` states (which no state reads).
+    pub fn with_outputs(d: &impl Dense, outputs: Rows, blocks: &[Rows; B]) -> Self {
         let () = Self::LAYOUT;
         let block = |rows: Rows, own: bool| {
             let mut f = BlockStep::zero();
             f.fill(d, rows, 0, own);
             f
         };
+        let mut lead = block(Rows { start: 0, len: M }, false);
+        lead.fill(d, outputs, M, false);
         StepMatrices {
-            lead: block(Rows { start: 0, len: M }, false),
+            lead,
             blocks: blocks.map(|rows| block(rows, true)),
             isa: Isa::detect(),
         }

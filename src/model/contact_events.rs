@@ -306,7 +306,27 @@ impl<const P: usize> Locator<P> {
         });
         let forces = &forces[..n];
         let force = |s: f64, w: usize| forces.iter().rev().fold(0.0, |g, c| g * s + c[w]);
+        let rate = |s: f64, w: usize| {
+            (1..n)
+                .rev()
+                .fold(0.0, |g, j| g * s + j as f64 * forces[j][w])
+        };
         let mode_at = |s: f64| ContactMode::new(force(s, 0) > 0.0, force(s, 1) > 0.0);
+        let touches = [mode.front(), mode.rear()];
+        // A force on its side at two samples that turns back towards zero between them and
+        // away again has its extremum there: past zero, the change is before it.
+        let hidden = |lo: f64, hi: f64| {
+            (0..2)
+                .filter_map(|w| {
+                    let side = if touches[w] { 1.0 } else { -1.0 };
+                    if side * rate(lo, w) >= 0.0 || side * rate(hi, w) <= 0.0 {
+                        return None;
+                    }
+                    let turn = crossing(|s| side * rate(s, w), false, lo, hi);
+                    (side * force(turn, w) <= 0.0).then_some(turn)
+                })
+                .fold(None, |m: Option<f64>, t| Some(m.map_or(t, |m| m.min(t))))
+        };
         // The start is in `mode` (a tyre that just changed has a force a rounding from zero).
         let mut lo = 0.0;
         let mut hi = None;
@@ -316,10 +336,13 @@ impl<const P: usize> Locator<P> {
                 hi = Some(s);
                 break;
             }
+            if let Some(turn) = hidden(lo, s) {
+                hi = Some(turn);
+                break;
+            }
             lo = s;
         }
         let hi = hi?;
-        let touches = [mode.front(), mode.rear()];
         let mut first = hi;
         for (w, &touching) in touches.iter().enumerate() {
             if (force(hi, w) > 0.0) != touching {

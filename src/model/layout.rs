@@ -2,7 +2,7 @@
 //! filter, [`LANES`] values each (zeros after the real states), and the kernels' types for
 //! this model's sizes.
 
-use super::dynamics::{CHANNEL_COUNT, FILTER_COUNT, MECH};
+use super::dynamics::{ContactMode, CHANNEL_COUNT, FILTER_COUNT, MECH};
 use super::plant::Plant;
 use crate::kernel::{step_matrices, weighted, LANES};
 
@@ -70,9 +70,66 @@ impl step_matrices::Dense for super::discretize::Discrete {
     }
 }
 
-/// The kernel layout of a discretisation of `plant`'s coupled system.
-pub fn step_matrices(plant: &Plant, d: &super::discretize::Discrete) -> StepMatrices {
-    StepMatrices::new(d, &filter_rows(plant))
+/// The kernel layout of a discretisation of `plant`'s coupled system in `mode`, with both
+/// tyres' force rates at the step's end as outputs at [`super::contact_screen::RATES`].
+pub fn step_matrices(
+    plant: &Plant,
+    mode: ContactMode,
+    d: &super::discretize::Discrete,
+) -> StepMatrices {
+    let with_rates = WithRates {
+        d,
+        rows: [0, 1].map(|w| plant.screen.rate_row(mode, w)),
+    };
+    let outputs = step_matrices::Rows {
+        start: plant.states(),
+        len: 2,
+    };
+    StepMatrices::with_outputs(&with_rates, outputs, &filter_rows(plant))
+}
+
+/// A discretisation with two more rows after its states: the tyres' force rates (state and
+/// road parts) at the end of the step, composed with it.
+struct WithRates<'a> {
+    d: &'a super::discretize::Discrete,
+    rows: [([f64; MECH], [f64; 4], f64); 2],
+}
+
+/// The Hermite vector's entries of the road at a step's end: front height and rate, rear
+/// height and rate.
+const ROAD_AT_END: [usize; 4] = [2, 3, 6, 7];
+
+impl step_matrices::Dense for WithRates<'_> {
+    fn phi(&self, r: usize, c: usize) -> f64 {
+        match r.checked_sub(self.d.phi.nrows()) {
+            Some(w) => (0..MECH)
+                .map(|i| self.rows[w].0[i] * self.d.phi[(i, c)])
+                .sum(),
+            None => self.d.phi[(r, c)],
+        }
+    }
+    fn g(&self, r: usize, j: usize) -> f64 {
+        match r.checked_sub(self.d.phi.nrows()) {
+            Some(w) => {
+                let (x, road, _) = &self.rows[w];
+                let direct = ROAD_AT_END
+                    .iter()
+                    .position(|&k| k == j)
+                    .map_or(0.0, |k| road[k]);
+                direct + (0..MECH).map(|i| x[i] * self.d.g[(i, j)]).sum::<f64>()
+            }
+            None => self.d.g[(r, j)],
+        }
+    }
+    fn gc(&self, r: usize) -> f64 {
+        match r.checked_sub(self.d.phi.nrows()) {
+            Some(w) => {
+                let (x, _, constant) = &self.rows[w];
+                constant + (0..MECH).map(|i| x[i] * self.d.gc[i]).sum::<f64>()
+            }
+            None => self.d.gc[r],
+        }
+    }
 }
 
 /// The weighted outputs of `plant`: per filter block and state, its part of every channel.

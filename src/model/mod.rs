@@ -3,6 +3,7 @@
 #![forbid(unsafe_code)]
 
 pub mod contact_events;
+pub mod contact_screen;
 pub mod continuous;
 pub mod discretize;
 pub mod dynamics;

@@ -4,6 +4,7 @@
 use nalgebra::DVector;
 
 use super::contact_events::{DenseSystem, Locator};
+use super::contact_screen::ContactScreen;
 use super::dynamics::{
     coupled_accel_column, coupled_system, filter_weights, ContactMode, LinearSystem, Mechanics,
     RoadSample, Site, CHANNELS, CHANNEL_COUNT, FILTERS, FILTER_COUNT, MECH,
@@ -49,6 +50,8 @@ pub struct Plant {
     pub accel_filter: StateSpace,
     /// Every mode's system, dense in the padded layout, for contact changes inside a piece.
     pub events: Locator<PADDED>,
+    /// The screen for contact changes hidden inside a piece.
+    pub screen: ContactScreen,
     /// The hand-arm chain's systems (`docs/model.md#hand-arm`).
     pub hands: ChainPlant,
 }
@@ -88,8 +91,10 @@ impl Plant {
                 .map(|s| DenseSystem::new(s, &accel_column, &index)),
             &mech,
         );
+        let screen = ContactScreen::new(&mech, &accel_column.as_slice()[..MECH]);
         Plant {
             events,
+            screen,
             accel_column,
             hands: ChainPlant::new(&mech, params),
             accel_filter,

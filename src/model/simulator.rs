@@ -4,6 +4,7 @@
 use std::sync::Arc;
 
 use super::contact_events;
+use super::contact_screen::RATES;
 use super::dynamics::{ContactMode, RoadSample, CHANNEL_COUNT, MECH};
 use super::hand_arm::HandChain;
 use super::layout::{pad, unpad, weighted_outputs, Padded, WeightedOutputs, HERMITE, PADDED};
@@ -17,6 +18,7 @@ use super::road_record::RoadRecord;
 use super::snapshot::{Decoder, Encoder};
 use super::step_cache::{StepCache, TICKS};
 use super::vehicle_accel::VehicleAccel;
+use crate::kernel::LANES;
 
 /// Halvings of a step while locating a tyre leaving or meeting the road: contact changes are
 /// resolved to `step / 2^MAX_BISECTIONS` (31 us at the default 2 ms step).
@@ -137,7 +139,7 @@ impl Simulator {
             .plant
             .equilibrium_state(sim.road_now.front, sim.road_now.rear)?;
         *sim.x = pad(&sim.plant, x0.as_slice());
-        sim.mode = sim.plant.contact_mode(&sim.x[..], &sim.road_now);
+        sim.settle();
         sim.channels.push(sim.weighted());
         Ok(sim)
     }
@@ -233,6 +235,23 @@ impl Simulator {
         self.mode
     }
 
+    /// The contact mode and the tyres' force rates of a state set from outside a piece.
+    fn settle(&mut self) {
+        self.mode = self.plant.contact_mode(&self.x[..], &self.road_now);
+        let road = self.road_now;
+        self.refresh_rates(self.mode, &road);
+    }
+
+    /// The tyres' force rates in `mode` under `road`, where a piece's step matrices would
+    /// leave them (`contact_screen`).
+    fn refresh_rates(&mut self, mode: ContactMode, road: &RoadSample) {
+        let r = self
+            .plant
+            .screen
+            .rates(mode, &self.x[..], road, self.accel.now());
+        self.x[RATES..RATES + 2].copy_from_slice(&r);
+    }
+
     /// Writes the dynamic state (everything not derived from the parameters).
     pub fn save(&self, e: &mut Encoder) {
         e.f64(self.start_time);
@@ -290,7 +309,7 @@ impl Simulator {
         sim.accel = VehicleAccel::load(d)?;
         sim.hands.load(d)?;
         // A function of the state just read, so recomputed rather than trusted.
-        sim.mode = sim.plant.contact_mode(&sim.x[..], &sim.road_now);
+        sim.settle();
         Ok(sim)
     }
 
@@ -315,7 +334,7 @@ impl Simulator {
         self.record.record(distance, inputs.road_height, slope);
         self.road_now = self.road_at(self.now);
         // A jump of the external road moves the tyres' contact forces.
-        self.mode = self.plant.contact_mode(&self.x[..], &self.road_now);
+        self.settle();
         Ok(())
     }
 
@@ -497,7 +516,11 @@ impl Simulator {
                     .add_to_mechanics(&self.plant, p.mode, p.len, &mut mech);
             }
             let end = self.plant.contact_mode(&mech, &p.road_b);
-            if end != p.mode {
+            if !self.accel.is_idle() {
+                let r = (self.plant.screen).rates(p.mode, &mech, &p.road_b, self.accel.now());
+                mech[RATES..RATES + 2].copy_from_slice(&r);
+            }
+            if end != p.mode || hides_change(&self.plant, &p, &self.x[..], &mech, &hermite) {
                 if p.depth < MAX_BISECTIONS {
                     return self.bisect(p);
                 }
@@ -517,9 +540,17 @@ impl Simulator {
                 .add_to_state(&self.plant, p.mode, p.len, &mut self.next);
         }
         let end = self.plant.contact_mode(&self.next[..], &p.road_b);
-        if p.depth == MAX_BISECTIONS || end == p.mode {
+        if !self.accel.is_idle() {
+            let r = (self.plant.screen).rates(p.mode, &self.next[..], &p.road_b, self.accel.now());
+            self.next[RATES..RATES + 2].copy_from_slice(&r);
+        }
+        if end == p.mode && !hides_change(&self.plant, &p, &self.x[..], &self.next[..], &hermite) {
             self.accept_next(p);
             return end;
+        }
+        if p.depth == MAX_BISECTIONS {
+            // A piece of a cell (communication points inside it): located there.
+            return self.locate(p, &hermite);
         }
         self.bisect(p)
     }
@@ -542,6 +573,8 @@ impl Simulator {
             .accept(&self.plant, p.mode, p.len, self.accel.now());
         std::mem::swap(&mut self.x, &mut self.next);
         if !self.accel.is_idle() {
+            // The step matrices' force rates leave out the vehicle acceleration.
+            self.refresh_rates(p.mode, &p.road_b);
             self.accel.advance_filter(&self.plant, p.mode, p.len);
         }
     }
@@ -557,6 +590,8 @@ impl Simulator {
         let mut mode = p.mode;
         let mut at = 0.0;
         let mut x = *self.x;
+        // The series sees the state alone (the force rates would count in its scale).
+        x[RATES..LANES].fill(0.0);
         let cell_start = self.elapsed() - self.now.frac + p.a;
         for _ in 0..contact_events::MAX_CHANGES {
             let u = contact_events::shift(&road, at);
@@ -587,7 +622,9 @@ impl Simulator {
             // The filter of the vehicle acceleration does not see the contact.
             self.accel.advance_filter(&plant, p.mode, p.len);
         }
-        self.plant.contact_mode(&self.x[..], &p.road_b)
+        let mode = self.plant.contact_mode(&self.x[..], &p.road_b);
+        self.refresh_rates(mode, &p.road_b);
+        mode
     }
 
     /// The two halves of a piece in which the contact mode changed (rare: kept out of line).
@@ -595,10 +632,9 @@ impl Simulator {
     fn bisect(&mut self, p: Piece) -> ContactMode {
         let len = 0.5 * p.len;
         let mid = p.a + len;
-        let road_mid = self.road_at(GridTime {
-            n: self.now.n,
-            frac: mid,
-        });
+        // The piece's own cubic road at its middle: the halves ride the same road as the whole,
+        // so where bisections fall changes nothing.
+        let road_mid = hermite_middle(&p.road_a, &p.road_b, p.len);
         let depth = p.depth + 1;
         let mode = self.piece(Piece {
             len,
@@ -614,6 +650,41 @@ impl Simulator {
             mode,
             depth,
         })
+    }
+}
+
+/// Whether a tyre may leave the road and meet it again (or the reverse) inside a piece
+/// that ends in the mode it started in, `end` the mechanical state at its end
+/// (`contact_screen`).
+#[inline(always)]
+fn hides_change(
+    plant: &Plant,
+    p: &Piece,
+    start: &[f64],
+    end: &[f64],
+    hermite: &[f64; HERMITE],
+) -> bool {
+    plant.params.tire_liftoff
+        && plant.screen.may_hide_change(
+            p.mode,
+            start[..LANES].try_into().expect("a leading block"),
+            end[..LANES].try_into().expect("a leading block"),
+            &p.road_a,
+            &p.road_b,
+            hermite,
+            p.len,
+        )
+}
+
+/// The cubic Hermite road through `a` and `b` over `len` at its middle.
+fn hermite_middle(a: &RoadSample, b: &RoadSample, len: f64) -> RoadSample {
+    let value = |y0: f64, d0: f64, y1: f64, d1: f64| 0.5 * (y0 + y1) + 0.125 * len * (d0 - d1);
+    let rate = |y0: f64, d0: f64, y1: f64, d1: f64| 1.5 * (y1 - y0) / len - 0.25 * (d0 + d1);
+    RoadSample {
+        front: value(a.front, a.front_rate, b.front, b.front_rate),
+        front_rate: rate(a.front, a.front_rate, b.front, b.front_rate),
+        rear: value(a.rear, a.rear_rate, b.rear, b.rear_rate),
+        rear_rate: rate(a.rear, a.rear_rate, b.rear, b.rear_rate),
     }
 }
 
@@ -683,7 +754,7 @@ impl Simulator {
     pub fn perturb_velocity(&mut self, dof: usize, dv: f64) {
         assert!(dof < MECH / 2, "no mechanical degree of freedom {dof}");
         self.x[MECH / 2 + dof] += dv;
-        self.mode = self.plant.contact_mode(&self.x[..], &self.road_now);
+        self.settle();
     }
 }
 

@@ -31,7 +31,11 @@ pub const TICKS: f64 = (1u64 << 24) as f64;
 pub fn step(plant: &Plant, mode: ContactMode, h: f64) -> Step {
     let sys = plant.system(mode);
     Step {
-        main: step_matrices(plant, &discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h)),
+        main: step_matrices(
+            plant,
+            mode,
+            &discretize(&sys.a, &sys.b, &sys.bd, &sys.bc, h),
+        ),
         hands: plant.hands.step(mode, h),
     }
 }
@@ -50,7 +54,7 @@ pub fn ladder(plant: &Plant, mode: ContactMode, h: f64, levels: u32) -> Vec<Step
     main.iter()
         .zip(hands)
         .map(|(d, hands)| Step {
-            main: step_matrices(plant, d),
+            main: step_matrices(plant, mode, d),
             hands,
         })
         .collect()
@@ -221,6 +225,7 @@ impl StepCache {
 mod tests {
     use super::*;
     use crate::kernel::Isa;
+    use crate::model::contact_screen::RATES;
     use crate::model::discretize::discretize_ladder;
     use crate::model::layout::{pad, unpad, Padded, HERMITE, PADDED};
     use crate::model::Params;
@@ -259,9 +264,12 @@ mod tests {
             );
         }
         assert!(portable.iter().any(|v| *v != 0.0));
+        // The leading block's lanes after the mechanics are the tyres' force rates.
+        let mut state = portable;
+        state[RATES..RATES + 2].fill(0.0);
         assert_eq!(
             pad(&plant, &unpad(&plant, &portable)),
-            portable,
+            state,
             "padding stays zero"
         );
     }
