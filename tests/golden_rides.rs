@@ -166,7 +166,7 @@ fn default_ab_road_20_s_at_1_ms() {
     let digest = ride(&f, 1e-3, 20_000, |_, _| {});
     assert_eq!(
         digest,
-        "2967452a2c79102a8beaae6adce3e8ef85fc1460fa44673bc1fde25dda1ef67a"
+        "9f51b0bb5dbb38ab42e6c9c827ded174be7fd4d565f8e1d87050651971f3abc9"
     );
 }
 
@@ -178,7 +178,7 @@ fn cd_road_with_lift_off_10_s_at_0_37_ms() {
     let digest = ride(&f, 0.37e-3, 27_027, |_, _| {});
     assert_eq!(
         digest,
-        "0cfbdead78a6611a8a1099570062f1a973213f642d1c2f2d19f879cbdf22fc90"
+        "1e92d658fbed2e7bcb4f60eee833233787249a13835d40fab517d94097fa49e2"
     );
 }
 
@@ -250,7 +250,7 @@ fn non_default_parameters_bc_road_10_s_at_5_ms() {
     let digest = ride(&f, 5e-3, 2_000, |_, _| {});
     assert_eq!(
         digest,
-        "b69d2d86f435e1530b70d4d3b6e7239e84bf51bd9881034f9811ca8f215871da"
+        "56eb00e5b11715d34265d2c1193f573ef39d2145e807b71f6ce614b8b53a3894"
     );
 }
 
@@ -284,9 +284,9 @@ fn hand_arm_outputs_in_the_golden_rides() {
     assert_eq!(f.set_integer("road.seed", 7), fmi2OK);
     digests.push(ride_hashing(&f, HANDS, 5e-3, 2_000, |_, _| {}));
     let want: [&str; 6] = [
-        "dd3fdcbcd7d3e975a5aa6345d7c8105a96361c7149842cf22b8d853ea53b0474",
+        "574f395106ca556c033bd92dd0284a996b0296ee899807071d9c942aef9ff2b8",
         "776494ae15dc87f271f6e9adbaa10310fcf61520de11d87904db1a430952b80a",
-        "c128ace8932220fb1c9e3b2869d728b705295d07cabe5fc26de55c7118ca8904",
+        "bf22a152820900656032ae1b0ae2fea96cd1f94dd3252656bc9337018081c624",
         "73cf6b60ae000e82f6e56652859cfb40bcb20339328df45a5af2470ba32936a3",
         "c02c5867323b4d69962b5e510862435eaba7eb3a3c1e6bfca7dcd5573af53226",
         "0a1270c5fdb4e9b46731d8aac2f148172de0b18c37121af53de81a705dd263b9",

@@ -374,8 +374,9 @@ fn block_rows<const M: usize, const U: usize, const N: usize>(
 /// The trailing blocks of a block lower triangular step packed side by side, without padding:
 /// `T` lanes holding the blocks' rows one after the other (each block a whole number of 2-state
 /// sections), and `W` linear outputs of the state a step starts from
-/// ([`super::weighted::PackedOutputs`]'s sums: ready early, off the step's long path). For a chain driven by a leading block computed elsewhere, whose blocks would fill
-/// few of the [`LANES`] of a padded layout: it touches fewer vectors, and sums each lane in one
+/// ([`super::weighted::PackedOutputs`]'s sums: ready early, off the step's long path). For a
+/// chain driven by a leading block computed elsewhere, whose blocks would fill few of the
+/// [`LANES`] of a padded layout: it touches fewer vectors, and sums each lane in one
 /// chain of fused multiply-adds (fewer registers; the same bits in every build).
 #[derive(Clone, Debug)]
 pub struct PackedBlocks<const M: usize, const U: usize, const T: usize, const W: usize> {

@@ -90,8 +90,9 @@ pub fn sample(road: &Road, s: f64) -> RoadSample {
 pub struct DenseSystem<const P: usize> {
     /// Columns of the mechanical states.
     mech: [[f64; P]; MECH],
-    /// Each filter block's own transition, column by column.
-    blocks: Box<[[[f64; LANES]; LANES]]>,
+    /// Each filter block's own transition, in 2-state sections (parallel form): lane `i` sees
+    /// itself (`[0]`) and its section partner `i ^ 1` (`[1]`).
+    blocks: Box<[[[f64; LANES]; 2]]>,
     /// Road height and height-rate columns, front then rear.
     b: [[f64; P]; 2],
     bd: [[f64; P]; 2],
@@ -107,17 +108,20 @@ impl<const P: usize> DenseSystem<P> {
         let n = s.a.nrows();
         assert_eq!(index.len(), n, "one padded index per state");
         let mut mech = [[0.0; P]; MECH];
-        let mut blocks = vec![[[0.0; LANES]; LANES]; P / LANES - 1].into_boxed_slice();
+        let mut blocks = vec![[[0.0; LANES]; 2]; P / LANES - 1].into_boxed_slice();
         for i in 0..n {
             for j in 0..n {
                 let (r, c) = (index[i], index[j]);
                 let v = s.a[(i, j)];
                 if c < MECH {
                     mech[c][r] = v;
-                } else if r >= LANES && r / LANES == c / LANES {
-                    blocks[r / LANES - 1][c % LANES][r % LANES] = v;
+                } else if r >= LANES && r / LANES == c / LANES && (r ^ c) < 2 {
+                    blocks[r / LANES - 1][(r ^ c) % 2][r % LANES] = v;
                 } else {
-                    assert!(v == 0.0, "state {i} depends on state {j} of another block");
+                    assert!(
+                        v == 0.0,
+                        "state {i} depends on state {j} outside its section"
+                    );
                 }
             }
         }
@@ -168,10 +172,8 @@ impl<const P: usize> DenseSystem<P> {
                 break;
             }
             let (o, x) = (&mut out[base..base + LANES], &t[base..base + LANES]);
-            for (col, &tc) in block.iter().zip(x) {
-                for (o, a) in o.iter_mut().zip(col) {
-                    *o += a * tc;
-                }
+            for i in 0..LANES {
+                o[i] += block[0][i] * x[i] + block[1][i] * x[i ^ 1];
             }
         }
         let mut input = |col: &[f64; P], v: f64| {
@@ -313,34 +315,42 @@ impl<const P: usize> Locator<P> {
         };
         let mode_at = |s: f64| ContactMode::new(force(s, 0) > 0.0, force(s, 1) > 0.0);
         let touches = [mode.front(), mode.rear()];
-        // A force on its side at two samples that turns back towards zero between them and
-        // away again has its extremum there: past zero, the change is before it.
-        let hidden = |lo: f64, hi: f64| {
-            (0..2)
-                .filter_map(|w| {
-                    let side = if touches[w] { 1.0 } else { -1.0 };
-                    if side * rate(lo, w) >= 0.0 || side * rate(hi, w) <= 0.0 {
-                        return None;
-                    }
-                    let turn = crossing(|s| side * rate(s, w), false, lo, hi);
-                    (side * force(turn, w) <= 0.0).then_some(turn)
-                })
-                .fold(None, |m: Option<f64>, t| Some(m.map_or(t, |m| m.min(t))))
+        let side = touches.map(|t| if t { 1.0 } else { -1.0 });
+        // Both forces and their rates at `s`, in one Horner pass.
+        let at = |s: f64| {
+            let (mut v, mut d) = ([0.0; 2], [0.0; 2]);
+            for c in forces.iter().rev() {
+                for w in 0..2 {
+                    d[w] = d[w] * s + v[w];
+                    v[w] = v[w] * s + c[w];
+                }
+            }
+            (v, d)
         };
         // The start is in `mode` (a tyre that just changed has a force a rounding from zero).
         let mut lo = 0.0;
+        let mut rate_lo = at(0.0).1;
         let mut hi = None;
-        for k in 1..=SAMPLES {
+        'samples: for k in 1..=SAMPLES {
             let s = len * k as f64 / SAMPLES as f64;
-            if mode_at(s) != mode {
+            let (v, d) = at(s);
+            if ContactMode::new(v[0] > 0.0, v[1] > 0.0) != mode {
                 hi = Some(s);
                 break;
             }
-            if let Some(turn) = hidden(lo, s) {
-                hi = Some(turn);
-                break;
+            // A force on its side at both samples that turns back towards zero between them
+            // and away again has its extremum there: past zero, the change is before it.
+            for w in 0..2 {
+                if side[w] * rate_lo[w] < 0.0 && side[w] * d[w] > 0.0 {
+                    let turn = crossing(|t| side[w] * rate(t, w), false, lo, s);
+                    if side[w] * force(turn, w) <= 0.0 {
+                        hi = Some(turn);
+                        break 'samples;
+                    }
+                }
             }
             lo = s;
+            rate_lo = d;
         }
         let hi = hi?;
         let mut first = hi;
