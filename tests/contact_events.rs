@@ -246,3 +246,51 @@ fn short_flights_inside_a_step_are_found() {
         "only {hidden} pairs inside a step: the test sees too few"
     );
 }
+
+/// The ISO results that sum a ride up, by name.
+fn iso_results(o: &Outputs) -> [(&'static str, f64); 10] {
+    [
+        ("feet.awz_rms", o.feet.awz_rms),
+        ("feet.awx_rms", o.feet.awx_rms),
+        ("comfort.index", o.comfort_index),
+        ("health.index", o.health_index),
+        ("feet.vdv_z", o.feet.vdv_z),
+        ("feet.mtvv_z", o.feet.mtvv_z),
+        ("seat.awz_rms", o.seat.awz_rms),
+        ("seat.awx_rms", o.seat.awx_rms),
+        ("hands.ahw_z_rms", o.hands.ahw_z_rms),
+        ("hands.ahw_x_rms", o.hands.ahw_x_rms),
+    ]
+}
+
+/// On rides with lift-off that are not chaotic (BC and AB at 20 km/h, the reference and its
+/// twin together for 20 s), the ISO results after 20.35 s (a whole number of every step)
+/// agree within 0.01 % at every communication step.
+#[test]
+fn iso_results_of_non_chaotic_rides_do_not_depend_on_the_step() {
+    for phi0 in [2e-6, BC] {
+        let p = params(phi0);
+        let secs = 20.35;
+        let results: Vec<_> = STEPS
+            .iter()
+            .map(|&comm| {
+                let (out, changes) = fmu(&p, 20.0 / 3.6, &points(comm, secs));
+                (comm, iso_results(out.last().unwrap()), changes.len())
+            })
+            .collect();
+        let (_, base, _) = &results[0];
+        for (comm, r, changes) in &results {
+            let worst = r
+                .iter()
+                .zip(base)
+                .map(|((name, v), (_, b))| ((v - b).abs() / b.abs(), *name))
+                .fold((0.0, ""), |m, x| if x.0 > m.0 { x } else { m });
+            println!(
+                "phi0 {phi0:.0e} comm {comm:?}: {changes} contact changes, ISO results within \
+                 {:.1e} of 0.37 ms ({})",
+                worst.0, worst.1
+            );
+            assert!(worst.0 < 1e-4, "{} differs by {:.1e}", worst.1, worst.0);
+        }
+    }
+}

@@ -172,3 +172,31 @@ def test_reset_then_run_again_is_identical(fmu, outputs, master):
         second = m.run(masters.EXTERNAL_INPUTS, outputs)
     assert np.array_equal(first["time"], second["time"])
     assert [n for n in outputs if not np.array_equal(first[n], second[n])] == []
+
+
+ISO_RESULTS = ["feet.awz_rms", "feet.awx_rms", "comfort.index", "health.index", "feet.vdv_z",
+               "feet.mtvv_z", "seat.awz_rms", "seat.awx_rms"]
+
+
+def non_chaotic_ride(step: float) -> masters.Scenario:
+    """BC road at 20 km/h with lift-off: contact changes, but no chaos for 20 s
+    (docs/chaos.md); 20.35 s is a whole number of every step below."""
+    return masters.Scenario(f"bc-liftoff-{step}", stop_time=20.35, step=step,
+                            start_values={"road.phi0": 8e-6, "tire.liftoff": True})
+
+
+def test_iso_results_of_a_non_chaotic_ride_agree_across_masters_and_steps(ride):
+    """Four masters at four communication steps (one, 5 ms, 1 ms and 0.37 ms) give the same
+    ISO results within 0.01 %."""
+    runs: dict[tuple[str, float], dict[str, float]] = {}
+    for master, step in [("fmu2slave", 20.35), ("libcosim", 5e-3), ("simulate_fmu", 1e-3),
+                         ("rust_fmi", 0.37e-3)]:
+        res = ride(master, non_chaotic_ride(step))
+        np.testing.assert_allclose(res["time"][-1], 20.35, rtol=0, atol=1e-9)
+        runs[(master, step)] = {name: float(res[name][-1]) for name in ISO_RESULTS}
+    first = next(iter(runs.values()))
+    for (master, step), results in runs.items():
+        for name in ISO_RESULTS:
+            rel = abs(results[name] - first[name]) / abs(first[name])
+            print(f"{master} at {step} s: {name} {results[name]:.9g} ({rel:.1e})")
+            assert rel < 1e-4, f"{master} at {step} s: {name} differs by {rel:.1e}"
