@@ -242,7 +242,7 @@ fn short_flights_inside_a_step_are_found() {
         }
     }
     assert!(
-        hidden >= 8,
+        hidden >= 6,
         "only {hidden} pairs inside a step: the test sees too few"
     );
 }

@@ -224,7 +224,7 @@ fn external_road_with_input_derivatives_and_varying_speed() {
     let digest = ride(&f, 5e-3, 2_000, bumps_at_varying_speed);
     assert_eq!(
         digest,
-        "57fea1b1986d7f7889733a629a523789ca1ad22ec8647ee15a0f065749bc87c9"
+        "9dc71085ae9a38600a039648cf4a23ea8b095e62eb1630de7c2ba9fc037e6248"
     );
     let f = Fmu::new("golden_external_kinematics");
     set(&f, "road.phi0", 0.0);
@@ -288,7 +288,7 @@ fn hand_arm_outputs_in_the_golden_rides() {
         "776494ae15dc87f271f6e9adbaa10310fcf61520de11d87904db1a430952b80a",
         "bf22a152820900656032ae1b0ae2fea96cd1f94dd3252656bc9337018081c624",
         "73cf6b60ae000e82f6e56652859cfb40bcb20339328df45a5af2470ba32936a3",
-        "c02c5867323b4d69962b5e510862435eaba7eb3a3c1e6bfca7dcd5573af53226",
+        "7f20724ac242c56dd53d3f06c8913c523782d768f2c4133c62f945973f9d432e",
         "0a1270c5fdb4e9b46731d8aac2f148172de0b18c37121af53de81a705dd263b9",
     ];
     assert_eq!(digests, want);

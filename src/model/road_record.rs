@@ -74,6 +74,12 @@ impl RoadRecord {
         (piece.height + piece.slope * (s - piece.start), piece.slope)
     }
 
+    /// Whether a piece starts strictly between distances `a` and `b`: a change of slope (or a
+    /// step) that no cubic through the heights and slopes at `a` and `b` follows.
+    pub fn has_knot_within(&self, a: f64, b: f64) -> bool {
+        self.pieces.iter().any(|p| p.start > a && p.start < b)
+    }
+
     /// Writes the record.
     pub fn save(&self, e: &mut Encoder) {
         e.u64(self.pieces.len() as u64);

@@ -633,8 +633,20 @@ impl Simulator {
         let len = 0.5 * p.len;
         let mid = p.a + len;
         // The piece's own cubic road at its middle: the halves ride the same road as the whole,
-        // so where bisections fall changes nothing.
-        let road_mid = hermite_middle(&p.road_a, &p.road_b, p.len);
+        // so where bisections fall changes nothing. Except where the external road's record
+        // changes slope under the rear wheel inside the piece, which no cubic through the
+        // piece's ends follows: there the halves sample the road itself.
+        let at = |frac| GridTime {
+            n: self.now.n,
+            frac,
+        };
+        let wheelbase = self.params().wheelbase;
+        let rear = |frac| self.distance_at(at(frac)) - wheelbase;
+        let road_mid = if self.record.has_knot_within(rear(p.a), rear(p.a + p.len)) {
+            self.road_at(at(mid))
+        } else {
+            hermite_middle(&p.road_a, &p.road_b, p.len)
+        };
         let depth = p.depth + 1;
         let mode = self.piece(Piece {
             len,
