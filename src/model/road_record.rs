@@ -77,7 +77,11 @@ impl RoadRecord {
     /// Whether a piece starts strictly between distances `a` and `b`: a change of slope (or a
     /// step) that no cubic through the heights and slopes at `a` and `b` follows.
     pub fn has_knot_within(&self, a: f64, b: f64) -> bool {
-        self.pieces.iter().any(|p| p.start > a && p.start < b)
+        // Collinear pieces are never recorded apart; before the first one the road is flat.
+        self.pieces
+            .iter()
+            .enumerate()
+            .any(|(i, p)| p.start > a && p.start < b && (i > 0 || p.slope != 0.0))
     }
 
     /// Writes the record.
