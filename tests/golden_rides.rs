@@ -166,7 +166,7 @@ fn default_ab_road_20_s_at_1_ms() {
     let digest = ride(&f, 1e-3, 20_000, |_, _| {});
     assert_eq!(
         digest,
-        "9f51b0bb5dbb38ab42e6c9c827ded174be7fd4d565f8e1d87050651971f3abc9"
+        "2ab2ec017d025c0da5270bec9f2e9a449214f5fe9765d2e871e8c8d57cf5e356"
     );
 }
 
@@ -178,7 +178,7 @@ fn cd_road_with_lift_off_10_s_at_0_37_ms() {
     let digest = ride(&f, 0.37e-3, 27_027, |_, _| {});
     assert_eq!(
         digest,
-        "1e92d658fbed2e7bcb4f60eee833233787249a13835d40fab517d94097fa49e2"
+        "88e9acc85652e89b9eb9e888a489fe13c5e153fe189875f41165a51f0f41751c"
     );
 }
 
@@ -224,7 +224,7 @@ fn external_road_with_input_derivatives_and_varying_speed() {
     let digest = ride(&f, 5e-3, 2_000, bumps_at_varying_speed);
     assert_eq!(
         digest,
-        "9dc71085ae9a38600a039648cf4a23ea8b095e62eb1630de7c2ba9fc037e6248"
+        "e49eceef9efd08cef917f36146b7c608dfcf76c1d9e3bba1bbc981392ec4601f"
     );
     let f = Fmu::new("golden_external_kinematics");
     set(&f, "road.phi0", 0.0);
@@ -250,7 +250,7 @@ fn non_default_parameters_bc_road_10_s_at_5_ms() {
     let digest = ride(&f, 5e-3, 2_000, |_, _| {});
     assert_eq!(
         digest,
-        "56eb00e5b11715d34265d2c1193f573ef39d2145e807b71f6ce614b8b53a3894"
+        "78f604f89c1445016df31206b18572f8c84c546973c628edc3543e988190162b"
     );
 }
 
@@ -284,12 +284,12 @@ fn hand_arm_outputs_in_the_golden_rides() {
     assert_eq!(f.set_integer("road.seed", 7), fmi2OK);
     digests.push(ride_hashing(&f, HANDS, 5e-3, 2_000, |_, _| {}));
     let want: [&str; 6] = [
-        "574f395106ca556c033bd92dd0284a996b0296ee899807071d9c942aef9ff2b8",
-        "776494ae15dc87f271f6e9adbaa10310fcf61520de11d87904db1a430952b80a",
-        "bf22a152820900656032ae1b0ae2fea96cd1f94dd3252656bc9337018081c624",
-        "73cf6b60ae000e82f6e56652859cfb40bcb20339328df45a5af2470ba32936a3",
-        "7f20724ac242c56dd53d3f06c8913c523782d768f2c4133c62f945973f9d432e",
-        "0a1270c5fdb4e9b46731d8aac2f148172de0b18c37121af53de81a705dd263b9",
+        "ee1d32a72e8121851da381aadfe7f3e1e2eacf4c39ee19106f24014893e51408",
+        "f5c7ada50772a207dd3908fae23d912678c77485a2049fe2a2df131666eb7885",
+        "493c03d47c946b10c9e5c38755eb745d5b2762990126a2ba9e1ed86ec95c02d2",
+        "a8e0652642de4d59e9bb5afc6da5b1b93bd5810b567967166dab82e937e87dea",
+        "9b78e1fb5e4792f72a8ad13942013c5a4d6a50c680447618e4b3605619fd08fc",
+        "c22d0834bc2874701cecd24af654c7e5df3b1509ec5de0e7a5372b7abebdcf77",
     ];
     assert_eq!(digests, want);
 }

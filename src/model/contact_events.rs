@@ -2,7 +2,7 @@
 //!
 //! The bisection of [`super::simulator`] narrows a contact change down to a cell of
 //! `step / 2^MAX_BISECTIONS`; inside that cell the change is located where the linear contact
-//! force crosses zero, on the piece's own exact solution. The cell is short (31 us at the
+//! force crosses zero, on the piece's own exact solution. The cell is short (7.8 us at the
 //! default step, a few hundredths of a radian of the fastest mode), so the solution is its
 //! Taylor series, summed to rounding: the state's series follows from
 //! `x' = A x + B u + Bd u' + bc + ba a` with the cubic road of the cell as a polynomial input.

@@ -20,9 +20,10 @@ use super::step_cache::{StepCache, TICKS};
 use super::vehicle_accel::VehicleAccel;
 use crate::kernel::LANES;
 
-/// Halvings of a step while locating a tyre leaving or meeting the road: contact changes are
-/// resolved to `step / 2^MAX_BISECTIONS` (31 us at the default 2 ms step).
-pub const MAX_BISECTIONS: u32 = 6;
+/// Halvings of a step while locating a tyre leaving or meeting the road, down to a cell of
+/// `step / 2^MAX_BISECTIONS` (7.8 us at the default 2 ms step; the halvings' matrices are all
+/// from the step's ladder, `step_cache::PARTS`), in which the change is located as an event.
+pub const MAX_BISECTIONS: u32 = 8;
 /// ISO 2631-1 running r.m.s. window for the MTVV [s].
 pub const MTVV_WINDOW: f64 = 1.0;
 /// Communication points closer than this fraction of a step to a grid point are on it: half
