@@ -166,7 +166,7 @@ fn default_ab_road_20_s_at_1_ms() {
     let digest = ride(&f, 1e-3, 20_000, |_, _| {});
     assert_eq!(
         digest,
-        "2ab2ec017d025c0da5270bec9f2e9a449214f5fe9765d2e871e8c8d57cf5e356"
+        "9bb8ddb610ffbd77d9a5f438f5627894677bd7841199f7258b1291101c81a906"
     );
 }
 
@@ -224,7 +224,7 @@ fn external_road_with_input_derivatives_and_varying_speed() {
     let digest = ride(&f, 5e-3, 2_000, bumps_at_varying_speed);
     assert_eq!(
         digest,
-        "e49eceef9efd08cef917f36146b7c608dfcf76c1d9e3bba1bbc981392ec4601f"
+        "2be6e0776b06efcb4a14cd915a97e4f34d212f906a2a4d9df324a98baf8c97a3"
     );
     let f = Fmu::new("golden_external_kinematics");
     set(&f, "road.phi0", 0.0);
@@ -250,7 +250,7 @@ fn non_default_parameters_bc_road_10_s_at_5_ms() {
     let digest = ride(&f, 5e-3, 2_000, |_, _| {});
     assert_eq!(
         digest,
-        "78f604f89c1445016df31206b18572f8c84c546973c628edc3543e988190162b"
+        "bb81a0ac83bc6b7b483ab3250a1e83a60b874f53c0c04cc7b76af9b5d7d63b58"
     );
 }
 
@@ -284,11 +284,11 @@ fn hand_arm_outputs_in_the_golden_rides() {
     assert_eq!(f.set_integer("road.seed", 7), fmi2OK);
     digests.push(ride_hashing(&f, HANDS, 5e-3, 2_000, |_, _| {}));
     let want: [&str; 6] = [
-        "ee1d32a72e8121851da381aadfe7f3e1e2eacf4c39ee19106f24014893e51408",
+        "d8dd325d8473e3f6459282591dc3b42b2c823afcf669f34cb55f299d48da0ed5",
         "f5c7ada50772a207dd3908fae23d912678c77485a2049fe2a2df131666eb7885",
-        "493c03d47c946b10c9e5c38755eb745d5b2762990126a2ba9e1ed86ec95c02d2",
+        "538c0d18db7e20f7cc24351d523312b4c39c44cbfa1f80ceb2024b22de02a8cc",
         "a8e0652642de4d59e9bb5afc6da5b1b93bd5810b567967166dab82e937e87dea",
-        "9b78e1fb5e4792f72a8ad13942013c5a4d6a50c680447618e4b3605619fd08fc",
+        "81006c8a156c79807afce9a6f4eca95c92685a56c7138fc37f858776a8e143e2",
         "c22d0834bc2874701cecd24af654c7e5df3b1509ec5de0e7a5372b7abebdcf77",
     ];
     assert_eq!(digests, want);

@@ -18,7 +18,7 @@ use crate::kernel::LANES;
 /// Most contact changes located in one cell; any further one waits for the cell's end.
 pub const MAX_CHANGES: usize = 4;
 /// Samples of the contact force polynomial that bracket its first sign change in a cell.
-const SAMPLES: usize = 32;
+const SAMPLES: usize = 8;
 /// Longest Taylor series summed.
 const MAX_TERMS: usize = 40;
 /// A series ends at the first term (past the road's cubic) below this part of the largest.
