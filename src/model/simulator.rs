@@ -529,6 +529,8 @@ impl Simulator {
             }
             self.hands
                 .step(&step.main, &step.hands, &self.x, &hermite, &mut self.next);
+            // The force rates of the end as screened (with the vehicle acceleration's part).
+            self.next[RATES..RATES + 2].copy_from_slice(&mech[RATES..RATES + 2]);
             self.accept(p);
             return end;
         }
@@ -574,8 +576,6 @@ impl Simulator {
             .accept(&self.plant, p.mode, p.len, self.accel.now());
         std::mem::swap(&mut self.x, &mut self.next);
         if !self.accel.is_idle() {
-            // The step matrices' force rates leave out the vehicle acceleration.
-            self.refresh_rates(p.mode, &p.road_b);
             self.accel.advance_filter(&self.plant, p.mode, p.len);
         }
     }
