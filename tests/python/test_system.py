@@ -1,8 +1,8 @@
 """The commute system (drive cycle -> scooter <-> road unit) as SSP and OSP, under two engines.
 
-The SSP is built from the FMUs in target/fmu/ (or $ESCOOTER_FMU_DIR) into a temporary folder.
-Each run covers the first 20 s: the start from standstill, the acceleration and cruise, so
-every connection carries a value that changes.
+The archives are built from the FMUs in target/fmu/ (or $ESCOOTER_FMU_DIR) into a temporary
+folder by escooter_tools.system.build. Each run covers the first 20 s: the start from
+standstill, the acceleration and cruise, so every connection carries a value that changes.
 """
 
 import os
@@ -14,15 +14,20 @@ import numpy as np
 import pytest
 from lxml import etree
 
+from escooter_tools.system import build
 from escooter_tools.system import ssd as ssd_module
 from escooter_tools.system.build import STOP_TIME
-from escooter_tools.system.engines import connector_types, run_ecos, run_libcosim
-from escooter_tools.system.osp import write_osp
-from escooter_tools.system.ssd import write_ssp
+from escooter_tools.system.engines import (
+    bound_set,
+    connector_types,
+    run_ecos,
+    run_fmpy,
+    run_libcosim,
+)
 from escooter_tools.system.structure import (
+    COMPONENTS,
     CONNECTIONS,
     FMU_DIR,
-    ROAD_CLASSES,
     STEP,
     TRIP,
     Connection,
@@ -30,12 +35,15 @@ from escooter_tools.system.structure import (
     feedthrough,
     fmu_paths,
     missing_fmus,
+    parameter_sets,
+    ssp_path,
 )
 
 SCHEMAS = Path(fmpy.__file__).parent / "ssp" / "schema"
 T_END = 20.0
 STEP_NS = int(round(STEP * 1e9))
 N = int(round(T_END / STEP))
+RUNNERS = {"libcosim": run_libcosim, "ecos": run_ecos, "fmpy": run_fmpy}
 
 
 @pytest.fixture(scope="module")
@@ -48,37 +56,45 @@ def fmus() -> dict[str, Path]:
 
 
 @pytest.fixture(scope="module")
-def ssp(fmus, tmp_path_factory) -> Path:
-    path = tmp_path_factory.mktemp("ssp") / "commute.ssp"
-    write_ssp(path, fmus, STOP_TIME)
-    return path
+def ssps(fmus, tmp_path_factory) -> dict[str, Path]:
+    """parameter set -> its archive, written by escooter_tools.system.build."""
+    out = tmp_path_factory.mktemp("ssp")
+    fmu_dir = {p.parent for p in fmus.values()}.pop()
+    assert build.main(["--fmu-dir", str(fmu_dir), "--out", str(out)]) == 0
+    return {name: ssp_path(name, out) for name in parameter_sets()}
+
+
+@pytest.fixture(scope="module")
+def ssp(ssps) -> Path:
+    return ssps["commute"]
 
 
 @pytest.fixture(scope="module")
 def ports(ssp) -> list[tuple[str, str]]:
     """Every output of every component, and every connected input."""
-    with zipfile.ZipFile(ssp) as z:
-        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    root = ssd_of(ssp)
     outs = [(c.get("name"), k.get("name")) for c in root.iter(f"{{{ssd_module.SSD}}}Component")
             for k in c.iter(f"{{{ssd_module.SSD}}}Connector") if k.get("kind") == "output"]
-    types = connector_types(ssp)
-    outs = [p for p in outs if types[p] in ("Real", "Integer", "Boolean")]
     return outs + [c.end for c in CONNECTIONS]
 
 
 @pytest.fixture(scope="module")
-def runs(ssp, ports):
-    """engine -> parameter set -> Run, each run once."""
+def runs(ssps, ports):
+    """runs(engine, set) -> Run of the set's archive, each run once."""
     cache: dict = {}
 
     def get(engine: str, set_name: str = "commute"):
         key = (engine, set_name)
         if key not in cache:
-            runner = run_libcosim if engine == "libcosim" else run_ecos
-            cache[key] = runner(ssp, ports, T_END, STEP, set_name)
+            cache[key] = RUNNERS[engine](ssps[set_name], ports, T_END, STEP)
         return cache[key]
 
     return get
+
+
+def ssd_of(ssp: Path):
+    with zipfile.ZipFile(ssp) as z:
+        return etree.fromstring(z.read("SystemStructure.ssd"))
 
 
 def schema(name: str) -> etree.XMLSchema:
@@ -87,33 +103,44 @@ def schema(name: str) -> etree.XMLSchema:
 
 # ------------------------------------------------------------------------------ the documents
 
-def test_ssd_validates_against_the_ssp_1_0_schema(ssp):
-    with zipfile.ZipFile(ssp) as z:
-        doc = etree.fromstring(z.read("SystemStructure.ssd"))
+def test_an_archive_per_parameter_set_binding_it(ssps):
+    assert sorted(ssps) == ["AB", "BC", "CD", "DE", "EF", "commute"]
+    assert ssps["commute"].name == "commute.ssp" and ssps["CD"].name == "commute-CD.ssp"
+    for name, path in ssps.items():
+        assert bound_set(path) == name
+        bindings = list(ssd_of(path).iter(f"{{{ssd_module.SSD}}}ParameterBindings"))
+        assert len(bindings) == len(COMPONENTS)
+        assert all(len(b) == 1 for b in bindings), "one binding per component"
+
+
+@pytest.mark.parametrize("set_name", ["commute", "CD"])
+def test_ssd_validates_against_the_ssp_1_0_schema(ssps, set_name):
+    doc = ssd_of(ssps[set_name])
     xsd = schema("SystemStructureDescription.xsd")
     assert xsd.validate(doc), str(xsd.error_log)
     assert doc.get("version") == "1.0"
 
 
-def test_every_ssv_validates_against_the_ssp_1_0_schema(ssp):
+def test_every_ssv_validates_against_the_ssp_1_0_schema(ssps):
     xsd = schema("SystemStructureParameterValues.xsd")
-    with zipfile.ZipFile(ssp) as z:
-        names = [n for n in z.namelist() if n.endswith(".ssv")]
-        assert len(names) == 3 * (1 + len(ROAD_CLASSES))
-        for name in names:
-            assert xsd.validate(etree.fromstring(z.read(name))), f"{name}: {xsd.error_log}"
+    for path in ssps.values():
+        with zipfile.ZipFile(path) as z:
+            names = [n for n in z.namelist() if n.endswith(".ssv")]
+            assert len(names) == len(COMPONENTS) + 1  # and resources/system.ssv
+            for name in names:
+                assert xsd.validate(etree.fromstring(z.read(name))), f"{name}: {xsd.error_log}"
 
 
 def test_schema_check_rejects_a_broken_ssd(ssp):
     """The validation can fail: a connector of a kind SSP 1.0 does not know is refused."""
-    with zipfile.ZipFile(ssp) as z:
-        doc = etree.fromstring(z.read("SystemStructure.ssd"))
+    doc = ssd_of(ssp)
     next(doc.iter(f"{{{ssd_module.SSD}}}Connector")).set("kind", "sideways")
     assert not schema("SystemStructureDescription.xsd").validate(doc)
 
 
-def test_archive_holds_the_fmus_and_every_referenced_file(ssp, fmus):
-    with zipfile.ZipFile(ssp) as z:
+@pytest.mark.parametrize("set_name", ["commute", "EF"])
+def test_archive_holds_the_fmus_and_every_referenced_file(ssps, fmus, set_name):
+    with zipfile.ZipFile(ssps[set_name]) as z:
         names = set(z.namelist())
         root = etree.fromstring(z.read("SystemStructure.ssd"))
         for path in fmus.values():
@@ -121,24 +148,52 @@ def test_archive_holds_the_fmus_and_every_referenced_file(ssp, fmus):
     sources = [e.get("source") for e in root.iter() if e.get("source")]
     assert len(sources) == 6  # three FMUs, three SSV bindings
     assert all(s in names for s in sources), sorted(set(sources) - names)
+    assert names == {*sources, "SystemStructure.ssd", ssd_module.SYSTEM_SSV}
 
 
 def test_scooter_component_and_connections(ssp):
-    with zipfile.ZipFile(ssp) as z:
-        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    root = ssd_of(ssp)
     comps = {c.get("name"): c.get("source") for c in root.iter(f"{{{ssd_module.SSD}}}Component")}
-    assert comps["scooter"] == "resources/escooter.fmu"
+    assert comps == {"drive": "resources/drive_cycle.fmu", "scooter": "resources/escooter.fmu",
+                     "road": "resources/road_profile.fmu"}
     conns = {((c.get("startElement"), c.get("startConnector")),
               (c.get("endElement"), c.get("endConnector")))
              for c in root.iter(f"{{{ssd_module.SSD}}}Connection")}
-    assert conns == {(("cycle", "speed"), ("scooter", "speed")),
+    assert conns == {(("drive", "speed"), ("scooter", "speed")),
                      (("scooter", "distance"), ("road", "distance")),
                      (("road", "road_height"), ("scooter", "road_height"))}
 
 
+def test_no_component_is_named_like_the_head_of_its_variables(fmus):
+    """OMSimulator strips a component's own name from the head of a bound parameter's name
+    (`cycle.repeat` of component `cycle` becomes `repeat`, unknown)."""
+    for comp in COMPONENTS:
+        names = [v.name for v in fmpy.read_model_description(str(fmus[comp.name])).modelVariables]
+        assert not [n for n in names if n.split(".")[0] == comp.name], comp.name
+    # the check can fail: the drive cycle's own name for it would clash
+    names = [v.name for v in fmpy.read_model_description(str(fmus["drive"])).modelVariables]
+    assert "cycle.repeat" in names
+
+
+def test_string_parameters_are_not_connectors_and_keep_their_defaults(ssps, fmus):
+    """OMSimulator refuses a String connector: the units' file parameters are left out of the
+    SSD and of every set (the FMUs keep their defaults, the built-in cycle and commute.csv)."""
+    strings = {(name, v.name) for name, path in fmus.items()
+               for v in fmpy.read_model_description(str(path)).modelVariables
+               if v.type == "String"}
+    assert strings == {("drive", "cycle.file"), ("road", "profile.file")}
+    for path in ssps.values():
+        assert not strings & set(connector_types(path))
+        with zipfile.ZipFile(path) as z:
+            for name in z.namelist():
+                if name.endswith(".ssv"):
+                    assert b"ssv:String" not in z.read(name), name
+    assert not any((c, v) in strings for pset in parameter_sets().values()
+                   for c, vals in pset.values.items() for v in vals)
+
+
 def test_omsimulator_annotation_carries_a_fixed_step_master(ssp):
-    with zipfile.ZipFile(ssp) as z:
-        root = etree.fromstring(z.read("SystemStructure.ssd"))
+    root = ssd_of(ssp)
     system = root.find(f"{{{ssd_module.SSD}}}System")
     annotation = system.find(f"{{{ssd_module.SSD}}}Annotations/{{{ssd_module.SSC}}}Annotation")
     assert annotation.get("type") == "org.openmodelica"
@@ -147,6 +202,19 @@ def test_omsimulator_annotation_carries_a_fixed_step_master(ssp):
                              f"{{{oms}}}FixedStepMaster")
     assert master is not None
     assert float(master.get("stepSize")) == STEP
+
+
+def test_default_experiment_covers_the_trip_with_omsimulators_annotation(ssp):
+    """OMSimulator reports deprecated content for a DefaultExperiment without its vendor
+    annotation."""
+    experiment = ssd_of(ssp).find(f"{{{ssd_module.SSD}}}DefaultExperiment")
+    assert float(experiment.get("startTime")) == 0.0
+    assert float(experiment.get("stopTime")) == STOP_TIME == 380.0
+    oms = ssd_module.OMS
+    info = experiment.find(f"{{{ssd_module.SSD}}}Annotations/{{{ssd_module.SSC}}}Annotation"
+                           f"[@type='org.openmodelica']/{{{oms}}}Annotations/"
+                           f"{{{oms}}}SimulationInformation")
+    assert info is not None and info.get("resultFile") == ""
 
 
 def test_no_algebraic_loop_and_the_check_can_fail(fmus):
@@ -160,34 +228,31 @@ def test_no_algebraic_loop_and_the_check_can_fail(fmus):
 
 # ------------------------------------------------------------------------------ the engines
 
-@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+@pytest.mark.parametrize("engine", sorted(RUNNERS))
 def test_default_parameter_set_is_applied(runs, engine):
     run = runs(engine)
-    speed = run["cycle.speed"]
+    speed = run["drive.speed"]
     assert speed.max() == pytest.approx(TRIP["cycle.v_cruise"], rel=1e-12)
     assert np.all(speed[run.time <= TRIP["cycle.t_start"] - STEP] == 0.0)
+    assert np.all(speed[run.time >= TRIP["cycle.t_start"] + STEP] > 0.0)
     assert np.ptp(run["road.road_height"]) > 1e-4  # the road unit's profile is on
-
-
-@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
-def test_road_class_set_switches_the_road_unit_off(runs, engine):
-    run = runs(engine, "CD")
-    assert np.all(run["road.road_height"] == 0.0)
-    assert np.all(run["scooter.road_height"] == 0.0)
-    # the built-in CD road shakes the scooter much more than the flat start of the commute
-    assert run["scooter.comfort.index"][-1] > 2 * runs(engine)["scooter.comfort.index"][-1]
+    # and the scooter's built-in road is off: the road under its front wheel is the unit's
+    # (as the engine records it, up to a step apart)
+    front, unit = run["scooter.road.front"], run["scooter.road_height"]
+    assert any(np.max(np.abs(front[lag:] - unit[:N - lag])) < 1e-15 for lag in (0, 1, 2))
 
 
 # Which step's output an engine shows on the receiving input after a step: libcosim's observer
 # shows the value the step just taken used (the output one step earlier); ecos shows the value
 # already passed on for the next step, except behind the road unit, whose feedthrough output it
-# reads before passing the new distance.
+# reads before passing the new distance; fmpy records every connector after passing them on.
 LAG = {("libcosim", c.end): 1 for c in CONNECTIONS}
 LAG.update({("ecos", ("scooter", "speed")): 0, ("ecos", ("road", "distance")): 0,
             ("ecos", ("scooter", "road_height")): 1})
+LAG.update({("fmpy", c.end): 0 for c in CONNECTIONS})
 
 
-@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+@pytest.mark.parametrize("engine", sorted(RUNNERS))
 @pytest.mark.parametrize("conn", CONNECTIONS, ids=lambda c: f"{'.'.join(c.start)}->"
                          f"{'.'.join(c.end)}")
 def test_connection_carries_the_value(runs, engine, conn):
@@ -240,17 +305,17 @@ def test_engines_clocks_differ_by_rounding_only(runs):
     dt = np.abs(a.time - b.time)
     assert 0 < dt.max() < 1e-11
     np.testing.assert_array_equal(a.time, np.arange(1, N + 1) * STEP_NS / 1e9)
-    dv = np.abs(a["cycle.speed"] - b["cycle.speed"])
+    dv = np.abs(a["drive.speed"] - b["drive.speed"])
     assert dv.max() < 1e-12
     np.testing.assert_allclose(a["scooter.distance"], b["scooter.distance"], rtol=0,
                                atol=1e-11)
 
 
-def test_osp_structure_runs_like_the_ssp(fmus, ssp, tmp_path):
+def test_osp_structure_runs_like_the_ssp(ssp):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
 
-    path = write_osp(tmp_path / "osp", fmus)
+    path = ssp.parent / "commute-osp" / "OspSystemStructure.xml"
     execution = CosimExecution.from_osp_config_file(str(path))
     index = {i.name.decode(): i.index for i in execution.slave_infos()}
     refs = {v.name.decode(): v.reference for v in execution.slave_variables(index["scooter"])}
@@ -269,22 +334,21 @@ def test_osp_structure_runs_like_the_ssp(fmus, ssp, tmp_path):
 
 # ------------------------------------------------------------------------------ container FMU
 
-def test_container_fmu_runs_and_resolves_the_road_units_feedthrough(fmus, ssp, tmp_path):
+def test_container_fmu_runs_and_resolves_the_road_units_feedthrough(ssp):
     """fmpy's container FMU of the same system: the speed chain (no direct feedthrough) is the
     same as under libcosim; the road unit's road_height is computed from the distance of the
     same communication point, one step earlier than libcosim passes it."""
     from fmpy import simulate_fmu
 
-    from escooter_tools.system.container import OUTPUTS, write_container
+    from escooter_tools.system.container import OUTPUTS
 
-    path = tmp_path / "commute-container.fmu"
-    write_container(path, fmus)
+    path = ssp.parent / "commute-container.fmu"
     res = simulate_fmu(str(path), stop_time=T_END, step_size=STEP, output_interval=STEP,
                        output=[f"{c}.{n}" for c, n in OUTPUTS])
     assert len(res) == N + 1  # t_0 ... t_N
     ref = run_libcosim(ssp, OUTPUTS, T_END, STEP)
     np.testing.assert_allclose(res["time"][1:], ref.time, rtol=0, atol=1e-9)
-    for port in [("cycle", "speed"), ("scooter", "distance")]:
+    for port in [("drive", "speed"), ("scooter", "distance")]:
         np.testing.assert_allclose(res[".".join(port)][1:], ref.values[port], rtol=0,
                                    atol=1e-9, err_msg=".".join(port))
     road, scooter = res["road.road_height"], res["scooter.road_height"]

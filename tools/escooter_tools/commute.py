@@ -19,9 +19,9 @@ from .iso2631 import COMFORT, HEALTH
 from .paths import OUT
 from .system.build import STOP_TIME
 from .system.engines import Port, Run, run_libcosim
-from .system.structure import DECEL, SSP, STEP, TRIP_LENGTH, V_CRUISE
+from .system.structure import DECEL, SSP_DIR, STEP, TRIP_LENGTH, V_CRUISE, ssp_path
 
-PORTS: list[Port] = [("cycle", "speed"), ("cycle", "acceleration"), ("road", "road_height")] + [
+PORTS: list[Port] = [("drive", "speed"), ("drive", "acceleration"), ("road", "road_height")] + [
     ("scooter", n) for n in (
         "distance", "speed", "road_height", "feet.a_z", "feet.a_x", "feet.awz", "feet.awx",
         "feet.awz_rms", "feet.awx_rms", "feet.vdv_z", "feet.mtvv_z", "comfort.index",
@@ -32,10 +32,11 @@ PORTS: list[Port] = [("cycle", "speed"), ("cycle", "acceleration"), ("road", "ro
 def parse_args(argv: Sequence[str]) -> argparse.Namespace:
     p = argparse.ArgumentParser(prog="tools/commute", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--ssp", type=Path, default=SSP, help="the system (target/ssp/commute.ssp)")
+    p.add_argument("--ssp", type=Path, default=None,
+                   help="the system [default: target/ssp/commute.ssp, or commute-<set>.ssp]")
     p.add_argument("--set", default="commute",
                    help="parameter set: commute (default) or a road class AB..EF on the "
-                        "scooter's built-in road")
+                        "scooter's built-in road (its archive)")
     p.add_argument("--stop-time", type=float, default=STOP_TIME, help="[s]")
     p.add_argument("--out", type=Path, default=OUT, help="output folder (out/)")
     return p.parse_args(argv)
@@ -55,7 +56,7 @@ def at_distance(run: Run, port: str, d: float) -> float:
 def verdict(run: Run) -> str:
     end = {p: float(v[-1]) for p, v in run.values.items()}
     s = {p[1]: end[p] for p in end if p[0] == "scooter"}
-    moving = run.time[run["cycle.speed"] > 0]
+    moving = run.time[run["drive.speed"] > 0]
     half = at_distance(run, "scooter.comfort.index", TRIP_LENGTH / 2)
     return "\n".join([
         "e-scooter commute through the SSP system (libcosim; ISO 2631-1 at the feet)",
@@ -83,10 +84,11 @@ def write_csv(run: Run, path: Path) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = parse_args(sys.argv[1:] if argv is None else argv)
-    if not args.ssp.is_file():
-        print(f"commute: {args.ssp} is missing: build it with tools/build-fmu", file=sys.stderr)
+    ssp = args.ssp or ssp_path(args.set, SSP_DIR)
+    if not ssp.is_file():
+        print(f"commute: {ssp} is missing: build it with tools/build-fmu", file=sys.stderr)
         return 1
-    run = run_libcosim(args.ssp, PORTS, args.stop_time, STEP, args.set)
+    run = run_libcosim(ssp, PORTS, args.stop_time, STEP)
     args.out.mkdir(parents=True, exist_ok=True)
     write_csv(run, args.out / "commute.csv")
     from .commute_plot import plot

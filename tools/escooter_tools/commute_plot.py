@@ -31,9 +31,9 @@ def plot(run: Run, path: Path, set_name: str) -> None:
     fig.suptitle(f"Commute of {d[-1]:.0f} m, {road}: speed, feet accelerations and comfort",
                  fontsize=12)
 
-    ax1.plot(d, run["cycle.speed"] * 3.6, color="C0", lw=1.6, label="cycle.speed")
+    ax1.plot(d, run["drive.speed"] * 3.6, color="C0", lw=1.6, label="drive.speed")
     ax1.set_ylabel("speed [km/h]")
-    ax1.set_ylim(0, float(run["cycle.speed"].max()) * 3.6 * 1.25)
+    ax1.set_ylim(0, float(run["drive.speed"].max()) * 3.6 * 1.25)
     ax1r = ax1.twinx()
     ax1r.plot(d, run["road.road_height"] * 1e3, color="0.5", lw=0.3, alpha=0.5,
               label="road.road_height")

@@ -1,4 +1,5 @@
-"""Writes target/ssp/commute.ssp, target/ssp/commute-osp/ and the container FMU
+"""Writes target/ssp/commute.ssp (the default set), one archive per road class
+(target/ssp/commute-AB.ssp ... commute-EF.ssp), target/ssp/commute-osp/ and the container FMU
 target/ssp/commute-container.fmu from the FMUs in target/fmu/.
 
     python -m escooter_tools.system.build [--fmu-dir target/fmu] [--out target/ssp]
@@ -22,6 +23,8 @@ from .structure import (
     check_no_algebraic_loop,
     fmu_paths,
     missing_fmus,
+    parameter_sets,
+    ssp_path,
 )
 
 # the trip's duration with margin: 1 s wait, accelerate, cruise, brake, stand still
@@ -41,11 +44,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     fmus = fmu_paths(args.fmu_dir)
     check_no_algebraic_loop(fmus)
-    write_ssp(args.out / "commute.ssp", fmus, STOP_TIME)
+    archives = [ssp_path(name, args.out) for name in parameter_sets()]
+    for name, path in zip(parameter_sets(), archives):
+        write_ssp(path, fmus, STOP_TIME, name)
     write_osp(args.out / "commute-osp", fmus)
     write_container(args.out / "commute-container.fmu", fmus)
-    print(f"wrote {args.out / 'commute.ssp'}, {args.out / 'commute-osp'}/ and "
-          f"{args.out / 'commute-container.fmu'}")
+    print(f"wrote {', '.join(p.name for p in archives)}, commute-osp/ and "
+          f"commute-container.fmu in {args.out}")
     return 0
 
 

@@ -30,7 +30,7 @@ from fmpy.model_description import (
 from .ssd import value_text
 from .structure import COMPONENTS, CONNECTIONS, STEP, parameter_sets
 
-OUTPUTS = [("cycle", "speed"), ("scooter", "distance"), ("scooter", "speed"),
+OUTPUTS = [("drive", "speed"), ("scooter", "distance"), ("scooter", "speed"),
            ("scooter", "road_height"), ("road", "road_height"), ("scooter", "comfort.index"),
            ("scooter", "feet.awz_rms"), ("scooter", "feet.awx_rms"), ("scooter", "body.z")]
 

@@ -1,9 +1,10 @@
-"""The commute system under two co-simulation engines, read at every communication point.
+"""The commute system under three co-simulation engines, read at every communication point.
 
-`run_libcosim` loads the .ssp with libcosim (libcosimpy), `run_ecos` with Ecos (ecospy); both
-apply the SSD's default parameter set (`commute`), then a named set's values on top as start
-values, step the system at a fixed communication step and record the named variables after
-every step (t_1 = step ... t_N = N step). Both are fixed-step masters that pass every
+`run_libcosim` loads an .ssp with libcosim (libcosimpy), `run_ecos` with Ecos (ecospy),
+`run_fmpy` with fmpy's SSP runner. Each applies the parameter set that the archive binds
+(commute.ssp: `commute`; commute-CD.ssp: `CD`, ...), then `extra` values on top as start
+values, steps the system at a fixed communication step and records the named variables after
+every step (t_1 = step ... t_N = N step). All three are fixed-step masters that pass every
 connection's value at the start of a step (Jacobi), so their results can be compared value
 for value.
 """
@@ -19,12 +20,13 @@ import numpy as np
 from lxml import etree
 from numpy.typing import NDArray
 
-from .ssd import SSC, SSD
+from .ssd import SSC, SSD, SSV, SYSTEM_SSV
 from .structure import STEP, parameter_sets
 
 NS = 1_000_000_000
 Port = tuple[str, str]
 """(component, variable)."""
+Value = float | int | bool
 
 
 @dataclass
@@ -38,19 +40,52 @@ class Run:
         return self.values[(comp, var)]
 
 
-def connector_types(ssp: Path) -> dict[Port, str]:
-    """(component, connector) -> SSP type name (Real, Integer, Boolean, String) from the SSD."""
+def read_ssd(ssp: Path) -> etree._Element:
     with zipfile.ZipFile(ssp) as z:
-        root = etree.fromstring(z.read("SystemStructure.ssd"))
+        return etree.fromstring(z.read("SystemStructure.ssd"))
+
+
+def connector_types(ssp: Path) -> dict[Port, str]:
+    """(component, connector) -> SSP type name (Real, Integer, Boolean) from the SSD."""
     out: dict[Port, str] = {}
-    for comp in root.iter(f"{{{SSD}}}Component"):
+    for comp in read_ssd(ssp).iter(f"{{{SSD}}}Component"):
         for conn in comp.iter(f"{{{SSD}}}Connector"):
             kind = next(iter(conn)).tag.replace(f"{{{SSC}}}", "")
             out[(comp.get("name"), conn.get("name"))] = kind
     return out
 
 
-def overrides(set_name: str) -> dict[Port, float | int | bool]:
+def bound_set(ssp: Path) -> str:
+    """The name of the parameter set the archive's SSD binds (the same for every component)."""
+    names = set()
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+        for binding in root.iter(f"{{{SSD}}}ParameterBinding"):
+            doc = etree.fromstring(z.read(binding.get("source")))
+            names.add(doc.get("name"))
+    if len(names) != 1:
+        raise ValueError(f"{ssp}: expected one bound parameter set, found {sorted(names)}")
+    return names.pop()
+
+
+def bound_values(ssp: Path) -> dict[Port, Value]:
+    """The values the archive's SSD binds, read from its SSV files: (component, variable) ->
+    value."""
+    cast = {"Real": float, "Integer": int, "Boolean": lambda text: text == "true"}
+    out: dict[Port, Value] = {}
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read("SystemStructure.ssd"))
+        for comp in root.iter(f"{{{SSD}}}Component"):
+            for binding in comp.iter(f"{{{SSD}}}ParameterBinding"):
+                doc = etree.fromstring(z.read(binding.get("source")))
+                for p in doc.iter(f"{{{SSV}}}Parameter"):
+                    typed = next(iter(p))
+                    kind = typed.tag.replace(f"{{{SSV}}}", "")
+                    out[(comp.get("name"), p.get("name"))] = cast[kind](typed.get("value"))
+    return out
+
+
+def overrides(set_name: str) -> dict[Port, Value]:
     """The values of a parameter set as (component, variable) -> value."""
     pset = parameter_sets()[set_name]
     return {(c, v): x for c, vals in pset.values.items() for v, x in vals.items()}
@@ -61,8 +96,8 @@ def n_steps(stop_time: float, step: float) -> int:
 
 
 def run_libcosim(ssp: Path, ports: Sequence[Port], stop_time: float, step: float = STEP,
-                 set_name: str = "commute",
-                 extra: Mapping[Port, float | int | bool] | None = None) -> Run:
+                 extra: Mapping[Port, Value] | None = None) -> Run:
+    """libcosim applies the archive's binding itself (its default parameter set)."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -76,7 +111,7 @@ def run_libcosim(ssp: Path, ports: Sequence[Port], stop_time: float, step: float
             for v in execution.slave_variables(i)}
     initial = {"Real": execution.real_initial_value, "Integer": execution.integer_initial_value,
                "Boolean": execution.boolean_initial_value}
-    for port, value in {**overrides(set_name), **(extra or {})}.items():
+    for port, value in (extra or {}).items():
         kind = types[port]
         cast = float if kind == "Real" else int if kind == "Integer" else bool
         if not initial[kind](index[port[0]], refs[port], cast(value)):
@@ -97,10 +132,17 @@ def run_libcosim(ssp: Path, ports: Sequence[Port], stop_time: float, step: float
 
 
 def run_ecos(ssp: Path, ports: Sequence[Port], stop_time: float, step: float = STEP,
-             set_name: str = "commute",
-             extra: Mapping[Port, float | int | bool] | None = None) -> Run:
+             extra: Mapping[Port, Value] | None = None,
+             parameter_set: str | None = None) -> Run:
+    """ecos applies a bound set only when it is named at init, and ignores a name the SSD does
+    not bind: the name is the archive's bound set unless given, and checked here. A named set
+    overrides values set through the API before init: with `extra`, the bound values and the
+    extra ones all go in through the API and no set is named."""
     from ecospy import EcosLib, EcosSimulation
 
+    name = bound_set(ssp) if parameter_set is None else parameter_set
+    if name != bound_set(ssp):
+        raise ValueError(f"{ssp} binds no parameter set {name!r} (it binds {bound_set(ssp)!r})")
     EcosLib.set_log_level("warn")
     types = connector_types(ssp)
     sim = EcosSimulation(step_size=step, ssp_path=str(ssp))
@@ -108,16 +150,11 @@ def run_ecos(ssp: Path, ports: Sequence[Port], stop_time: float, step: float = S
         setters = {"Real": (sim.set_real, float), "Integer": (sim.set_integer, int),
                    "Boolean": (sim.set_bool, bool)}
         getters = {"Real": sim.get_real, "Integer": sim.get_integer, "Boolean": sim.get_bool}
-        # the SSD binds the default set, which ecos applies by name; any other set's values
-        # (every value the default sets, so nothing of it is left over) go in as start values
-        start = dict(extra or {})
-        if set_name != "commute":
-            start = {**overrides(set_name), **start}
+        start = {**bound_values(ssp), **extra} if extra else {}
         for port, value in start.items():
             setter, cast = setters[types[port]]
             setter(f"{port[0]}::{port[1]}", cast(value))
-        ok = sim.init(parameter_set="commute") if set_name == "commute" else sim.init()
-        if not ok:
+        if not (sim.init() if extra else sim.init(parameter_set=name)):
             raise RuntimeError("ecos: init failed")
         n = n_steps(stop_time, step)
         table = np.empty((n, len(ports)))
@@ -131,3 +168,34 @@ def run_ecos(ssp: Path, ports: Sequence[Port], stop_time: float, step: float = S
     finally:
         sim.free()
     return Run(times, {p: table[:, j] for j, p in enumerate(ports)})
+
+
+def system_parameters(ssp: Path) -> dict[Port, str]:
+    """The archive's system-level SSV (resources/system.ssv): (component, variable) -> value
+    text, split at the first dot."""
+    with zipfile.ZipFile(ssp) as z:
+        root = etree.fromstring(z.read(SYSTEM_SSV))
+    out: dict[Port, str] = {}
+    for p in root.iter(f"{{{SSV}}}Parameter"):
+        comp, var = p.get("name").split(".", 1)
+        out[(comp, var)] = next(iter(p)).get("value")
+    return out
+
+
+def run_fmpy(ssp: Path, ports: Sequence[Port], stop_time: float, step: float = STEP,
+             with_system_ssv: bool = True) -> Run:
+    """fmpy's simulate_ssp applies no binding of the SSD and starts every connection at 0;
+    given the archive's system-level SSV as its parameter set, it starts like the others.
+    Its row k holds the time of step k's start with the values at its end: shifted here."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import read_ssv
+
+    pset = read_ssv(str(ssp), SYSTEM_SSV) if with_system_ssv else None
+    n = n_steps(stop_time, step)
+    # its loop runs while time < stop_time with time += step: stop half a step early
+    rows = simulate_ssp(str(ssp), stop_time=(n - 0.5) * step, step_size=step,
+                        parameter_set=pset)
+    if len(rows) != n:
+        raise RuntimeError(f"fmpy: {len(rows)} steps, expected {n}")
+    values = {p: np.asarray(rows[".".join(p)], dtype=np.float64) for p in ports}
+    return Run(np.asarray(rows["time"]) + step, values)

@@ -1,9 +1,13 @@
 """The commute system once: its components, connections and parameter sets.
 
-Three FMUs: `cycle` (drive cycle: speed profile), `scooter` (this project's FMU) and `road`
+Three FMUs: `drive` (drive cycle: speed profile), `scooter` (this project's FMU) and `road`
 (road profile streamed by distance). The scooter's `distance` output has no direct feedthrough
-(its model structure lists no input dependency), so the loop cycle -> scooter -> road ->
+(its model structure lists no input dependency), so the loop drive -> scooter -> road ->
 scooter is not algebraic: `check_no_algebraic_loop` asserts that from the model descriptions.
+
+No component is named like the first part of one of its own variables (`cycle` would be, with
+`cycle.v_cruise`): OMSimulator reads a component's parameter `cycle.repeat` bound to component
+`cycle` as `repeat`, an unknown variable.
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ from ..paths import ROOT
 FMU_DIR = ROOT / "target" / "fmu"
 SSP_DIR = ROOT / "target" / "ssp"
 SSP = SSP_DIR / "commute.ssp"
+"""The system with the default parameter set (`commute`)."""
 OSP_DIR = SSP_DIR / "commute-osp"
 SYSTEM = "commute"
 STEP = 0.01
@@ -45,6 +50,11 @@ TRIP: dict[str, float | int | bool] = {
     "cycle.repeat": False,
 }
 
+AT_REST: dict[tuple[str, str], float] = {("drive", "speed"): 0.0, ("scooter", "distance"): 0.0,
+                                         ("road", "road_height"): 0.0}
+"""Every connected output at t = 0: the trip stands still (cycle.t_start > 0) at distance 0, on
+a road at height 0 (the commute profile starts there; the road-class sets scale it to 0)."""
+
 
 @dataclass(frozen=True)
 class Component:
@@ -67,11 +77,11 @@ class ParameterSet:
     values: dict[str, dict[str, float | int | bool]] = field(default_factory=dict)
 
 
-COMPONENTS = (Component("cycle", "drive_cycle.fmu"), Component("scooter", "escooter.fmu"),
+COMPONENTS = (Component("drive", "drive_cycle.fmu"), Component("scooter", "escooter.fmu"),
               Component("road", "road_profile.fmu"))
 
 CONNECTIONS = (
-    Connection(("cycle", "speed"), ("scooter", "speed")),
+    Connection(("drive", "speed"), ("scooter", "speed")),
     Connection(("scooter", "distance"), ("road", "distance")),
     Connection(("road", "road_height"), ("scooter", "road_height")),
 )
@@ -82,13 +92,19 @@ def parameter_sets() -> dict[str, ParameterSet]:
     ISO 8608 class (the scooter's built-in road of that class, the road unit scaled to 0)."""
     sets = {"commute": ParameterSet(
         "commute", "the road unit's profile (1 km AB then 1 km CD); built-in road flat",
-        {"cycle": dict(TRIP), "scooter": {"road.phi0": 0.0}, "road": {"profile.scale": 1.0}})}
+        {"drive": dict(TRIP), "scooter": {"road.phi0": 0.0}, "road": {"profile.scale": 1.0}})}
     for cls, phi0 in ROAD_CLASSES.items():
         sets[cls] = ParameterSet(
             cls, f"the scooter's built-in ISO 8608 class {cls} road; road unit scaled to 0",
-            {"cycle": dict(TRIP), "scooter": {"road.phi0": phi0},
+            {"drive": dict(TRIP), "scooter": {"road.phi0": phi0},
              "road": {"profile.scale": 0.0}})
     return sets
+
+
+def ssp_path(set_name: str = "commute", folder: Path = SSP_DIR) -> Path:
+    """The archive whose SSD binds `set_name`: commute.ssp for the default set, else
+    commute-<set>.ssp (one per road class, so that every SSP engine can select a class)."""
+    return folder / ("commute.ssp" if set_name == "commute" else f"commute-{set_name}.ssp")
 
 
 def fmu_paths(fmu_dir: Path = FMU_DIR) -> dict[str, Path]:
