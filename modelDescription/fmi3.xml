@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{abd420ab-a9d4-b509-658e-c9537288ddd8}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{43bad549-32a1-2d55-df16-aa1ddfaffb46}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -341,7 +341,7 @@
     <Output valueReference="569" dependencies="2 560 561 564 562 563 565 572"/>
     <Output valueReference="570" dependencies="560 561 564 562 563 565 572"/>
     <Output valueReference="571" dependencies="560 561 564 562 563 565 572"/>
-    <Output valueReference="572" dependencies="560 561 564 562 563 565 572"/>
+    <Output valueReference="572" dependencies="572"/>
     <Output valueReference="573" dependencies="1 560 561 564 562 563 565 572"/>
     <Output valueReference="574" dependencies="560 561 564 562 563 565 572"/>
     <Output valueReference="575" dependencies="560 561 564 562 563 565 572"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{326174bd-8c4d-d525-bc12-d6d7a91d45eb}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{adef19a1-1952-6264-b1bb-eead06b2a9d4}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -661,7 +661,7 @@
       <Unknown index="88" dependencies="2 79 80 83 81 82 84 91"/>
       <Unknown index="89" dependencies="79 80 83 81 82 84 91"/>
       <Unknown index="90" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="91" dependencies="79 80 83 81 82 84 91"/>
+      <Unknown index="91" dependencies="91"/>
       <Unknown index="92" dependencies="1 79 80 83 81 82 84 91"/>
       <Unknown index="93" dependencies="79 80 83 81 82 84 91"/>
       <Unknown index="94" dependencies="79 80 83 81 82 84 91"/>
@@ -768,7 +768,7 @@
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
-      <Unknown index="91"/>
+      <Unknown index="91" dependencies=""/>
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>

@@ -71,6 +71,10 @@ pub struct ModelInfo {
     pub can_interpolate_inputs: bool,
     /// DefaultExperiment start, stop and step size, as written.
     pub default_experiment: [&'static str; 3],
+    /// Value references of the Real initial unknowns whose start depends on no known (no input,
+    /// no parameter): declared with an empty `dependencies` list, so that a master finds no
+    /// initialization loop through them.
+    pub independent_at_start: &'static [u32],
 }
 
 /// What a model that also provides Model Exchange declares for it.
@@ -276,7 +280,7 @@ pub fn render_with(
     write(Event::End(BytesEnd::new("Outputs")));
     // Outputs and calculated parameters are initial unknowns, and in Model Exchange the states
     // and their derivatives; no `dependencies` attribute means "depends on all knowns", which
-    // is always true (for the state derivatives too).
+    // is true but for `independent_at_start` (for the state derivatives too).
     let mut initial = index_of(|v| matches!(v.causality, "output" | "calculatedParameter"));
     if let Some(me) = me {
         write(Event::Start(BytesStart::new("Derivatives")));
@@ -294,10 +298,12 @@ pub fn render_with(
     }
     write(Event::Start(BytesStart::new("InitialUnknowns")));
     for i in &initial {
-        write(Event::Empty(element(
-            "Unknown",
-            &[("index", i.to_string())],
-        )));
+        let mut attrs = vec![("index", i.to_string())];
+        let v = &vars[i - 1];
+        if v.kind == Type::Scalar(Kind::Real) && info.independent_at_start.contains(&v.vr) {
+            attrs.push(("dependencies", String::new()));
+        }
+        write(Event::Empty(element("Unknown", &attrs)));
     }
     write(Event::End(BytesEnd::new("InitialUnknowns")));
     write(Event::End(BytesEnd::new("ModelStructure")));

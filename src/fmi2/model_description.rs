@@ -3,6 +3,7 @@
 use std::sync::OnceLock;
 
 use super::description::{self, ExchangeInfo, ModelInfo, ScalarVariable, Start};
+use super::value::Kind;
 use super::variables::{direct_dependencies, Access, Variable, STATE_VRS, UNITS, VARIABLES};
 use crate::model::continuous::{DISTANCE, EVENT_INDICATORS, INT2, PLANT_STATES, STATES};
 use crate::model::dynamics::MECH;
@@ -20,6 +21,8 @@ pub const INFO: ModelInfo = ModelInfo {
                   and health evaluation",
     can_interpolate_inputs: true,
     default_experiment: ["0", "180", "0.01"],
+    // the distance starts at 0 whatever the inputs: no initialization loop through a road unit
+    independent_at_start: &[STATE_VRS[DISTANCE]],
 };
 
 fn scalar(v: &Variable) -> ScalarVariable {
@@ -44,11 +47,14 @@ fn scalar(v: &Variable) -> ScalarVariable {
     }
 }
 
-/// The continuous states an output depends on (knowns of Model Exchange): the motion on the
-/// mechanics and, through the road, the distance; the ISO results on the filters and the
-/// integrals.
+/// The continuous states an output depends on (knowns of Model Exchange): the distance on
+/// itself, the rest of the motion on the mechanics and, through the road, the distance; the ISO
+/// results on the filters and the integrals.
 fn state_dependencies(v: &Variable) -> impl Iterator<Item = usize> {
     match v.access {
+        _ if v.kind == Kind::Real && v.vr == STATE_VRS[DISTANCE] => {
+            (0..0).chain(DISTANCE..DISTANCE + 1)
+        }
         Access::Output(Part::Motion, ..) => (0..MECH).chain(DISTANCE..DISTANCE + 1),
         Access::Output(Part::Iso, ..) => (MECH..PLANT_STATES).chain(INT2..DISTANCE),
         _ => (0..0).chain(0..0),

@@ -171,6 +171,7 @@ pub const INFO: ModelInfo = ModelInfo {
                   from parameters or a recorded time,speed CSV resource, in closed form",
     can_interpolate_inputs: false,
     default_experiment: ["0", "300", "0.01"],
+    independent_at_start: &[],
 };
 
 /// The table as ModelVariables entries.

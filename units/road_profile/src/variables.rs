@@ -108,6 +108,7 @@ pub const INFO: ModelInfo = ModelInfo {
                   CSV resource at the input distance (natural cubic spline, flat beyond the ends)",
     can_interpolate_inputs: false,
     default_experiment: ["0", "300", "0.01"],
+    independent_at_start: &[],
 };
 
 /// The table as ModelVariables entries.
