@@ -33,6 +33,7 @@ from escooter_tools.system.structure import (
     Connection,
     check_no_algebraic_loop,
     feedthrough,
+    find_loop,
     fmu_paths,
     missing_fmus,
     parameter_sets,
@@ -222,8 +223,27 @@ def test_no_algebraic_loop_and_the_check_can_fail(fmus):
     # the scooter's road_height feeds tire.front_force directly; fed back to the road's input,
     # the loop road.distance -> road.road_height -> scooter.road_height -> ... closes
     loop = (*CONNECTIONS, Connection(("scooter", "tire.front_force"), ("road", "distance")))
-    with pytest.raises(ValueError, match="algebraic loop"):
+    with pytest.raises(ValueError, match=r"algebraic loop \(step\)"):
         check_no_algebraic_loop(fmus, loop)
+
+
+def test_scooter_distance_depends_on_no_input_in_a_step_or_at_the_start(fmus):
+    """OMSimulator looks for loops at initialization too: an initial unknown without a
+    dependencies list depends on every input. The distance starts at 0 and lists none, and in
+    Model Exchange it depends on its own state only (not on the mechanics)."""
+    md = fmpy.read_model_description(str(fmus["scooter"]))
+    distance = next(u for u in md.outputs if u.variable.name == "distance")
+    assert [v.name for v in distance.dependencies] == ["distance"]
+    initial = next(u for u in md.initialUnknowns if u.variable.name == "distance")
+    assert initial.dependencies == []
+    force = next(u for u in md.initialUnknowns if u.variable.name == "tire.front_force")
+    assert force.dependencies is None  # every known: the start is on the road
+    # with the distance depending on every input at the start, the road unit closes a loop
+    through = {name: feedthrough(path, initial=True) for name, path in fmus.items()}
+    assert through["scooter"]["distance"] == set()
+    through["scooter"]["distance"] = {"road_height", "speed"}
+    with pytest.raises(ValueError, match=r"algebraic loop \(initialization\)"):
+        find_loop(through, CONNECTIONS, "initialization")
 
 
 # ------------------------------------------------------------------------------ the engines

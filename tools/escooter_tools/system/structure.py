@@ -1,8 +1,8 @@
 """The commute system once: its components, connections and parameter sets.
 
 Three FMUs: `drive` (drive cycle: speed profile), `scooter` (this project's FMU) and `road`
-(road profile streamed by distance). The scooter's `distance` output has no direct feedthrough
-(its model structure lists no input dependency), so the loop drive -> scooter -> road ->
+(road profile streamed by distance). The scooter's `distance` output depends on no input, in a
+step or at initialization (its model structure lists none), so the loop scooter -> road ->
 scooter is not algebraic: `check_no_algebraic_loop` asserts that from the model descriptions.
 
 No component is named like the first part of one of its own variables (`cycle` would be, with
@@ -115,11 +115,14 @@ def missing_fmus(fmu_dir: Path = FMU_DIR) -> list[Path]:
     return [p for p in fmu_paths(fmu_dir).values() if not p.is_file()]
 
 
-def feedthrough(fmu: Path) -> dict[str, set[str]]:
-    """output name -> the input names it depends on directly (model structure)."""
+def feedthrough(fmu: Path, initial: bool = False) -> dict[str, set[str]]:
+    """output name -> the input names it depends on directly: in a step (ModelStructure/
+    Outputs) or, with `initial`, at initialization (ModelStructure/InitialUnknowns)."""
     md = read_model_description(str(fmu))
     out: dict[str, set[str]] = {}
-    for unknown in md.outputs:
+    for unknown in md.initialUnknowns if initial else md.outputs:
+        if unknown.variable.causality != "output":
+            continue
         deps = unknown.dependencies
         if deps is None:  # no dependencies attribute: depends on every input
             inputs = {v.name for v in md.modelVariables if v.causality == "input"}
@@ -131,8 +134,15 @@ def feedthrough(fmu: Path) -> dict[str, set[str]]:
 
 def check_no_algebraic_loop(fmus: Mapping[str, Path],
                             connections: Sequence[Connection] = CONNECTIONS) -> None:
-    """Raise ValueError if the connections close a loop of direct feedthroughs."""
-    through = {name: feedthrough(path) for name, path in fmus.items()}
+    """Raise ValueError if the connections close a loop of direct feedthroughs, in a step or
+    at initialization (where OMSimulator looks for loops too)."""
+    for initial in (False, True):
+        through = {name: feedthrough(path, initial) for name, path in fmus.items()}
+        find_loop(through, connections, "initialization" if initial else "step")
+
+
+def find_loop(through: Mapping[str, Mapping[str, set[str]]],
+              connections: Sequence[Connection], phase: str) -> None:
     # edges between ports: an input feeds the outputs depending on it; a connection feeds
     # its end input from its start output
     edges: dict[tuple[str, str], set[tuple[str, str]]] = {}
@@ -146,14 +156,14 @@ def check_no_algebraic_loop(fmus: Mapping[str, Path],
 
     def visit(node: tuple[str, str], path: list[tuple[str, str]]) -> None:
         state[node] = 1
-        for nxt in edges.get(node, ()):
+        for nxt in sorted(edges.get(node, ())):
             if state.get(nxt) == 1:
                 loop = " -> ".join(".".join(n) for n in [*path, node, nxt])
-                raise ValueError(f"algebraic loop: {loop}")
+                raise ValueError(f"algebraic loop ({phase}): {loop}")
             if nxt not in state:
                 visit(nxt, [*path, node])
         state[node] = 2
 
-    for node in list(edges):
+    for node in sorted(edges):
         if node not in state:
             visit(node, [])
