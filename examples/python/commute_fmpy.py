@@ -29,15 +29,19 @@ def archive(set_name: str) -> Path:
 def ssd_stop_time(ssp: Path) -> float:
     with zipfile.ZipFile(ssp) as z:
         root = ET.fromstring(z.read("SystemStructure.ssd"))
-    return float(root.find(f"{SSD}DefaultExperiment").get("stopTime"))
+    experiment = root.find(f"{SSD}DefaultExperiment")
+    if experiment is None:
+        raise SystemExit(f"{ssp}: no DefaultExperiment")
+    return float(experiment.attrib["stopTime"])
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--set", default="commute", help="commute (default) or AB, BC, CD, DE, EF")
+    p.add_argument("--ssp", type=Path, help="the archive, default: the set's in target/ssp/")
     p.add_argument("--stop-time", type=float, help="[s], default: the SSD's")
     args = p.parse_args()
-    ssp = archive(args.set)
+    ssp = args.ssp or archive(args.set)
     stop_time = args.stop_time or ssd_stop_time(ssp)
 
     steps = round(stop_time / STEP)

@@ -18,10 +18,9 @@ from escooter_tools.system import build
 from escooter_tools.system import ssd as ssd_module
 from escooter_tools.system.build import STOP_TIME
 from escooter_tools.system.engines import (
+    RUNNERS,
     bound_set,
     connector_types,
-    run_ecos,
-    run_fmpy,
     run_libcosim,
 )
 from escooter_tools.system.structure import (
@@ -44,7 +43,6 @@ SCHEMAS = Path(fmpy.__file__).parent / "ssp" / "schema"
 T_END = 20.0
 STEP_NS = int(round(STEP * 1e9))
 N = int(round(T_END / STEP))
-RUNNERS = {"libcosim": run_libcosim, "ecos": run_ecos, "fmpy": run_fmpy}
 
 
 @pytest.fixture(scope="module")

@@ -2,10 +2,11 @@
 parameter set (commute-AB.ssp ... commute-EF.ssp), and the result shows the set applied. The
 runs cover the first 20 s (start, acceleration, cruise) like test_system's."""
 
+
 import numpy as np
 import pytest
 
-from escooter_tools.system.engines import overrides, run_ecos, run_fmpy, run_libcosim
+from escooter_tools.system.engines import RUNNERS, overrides, run_ecos
 from escooter_tools.system.structure import ROAD_CLASSES, STEP, TRIP
 from test_system import fmus, ssps  # noqa: F401  (module fixtures)
 
@@ -14,7 +15,6 @@ PORTS = [("drive", "speed"), ("road", "road_height"), ("scooter", "road_height")
          ("scooter", "road.front"), ("scooter", "distance"), ("scooter", "comfort.index"),
          ("scooter", "feet.awz_rms")]
 PHI0 = ("scooter", "road.phi0")  # a parameter: libcosim and ecos read it back, fmpy does not
-RUNNERS = {"libcosim": run_libcosim, "ecos": run_ecos, "fmpy": run_fmpy}
 
 
 @pytest.fixture(scope="module")

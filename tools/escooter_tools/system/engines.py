@@ -12,7 +12,7 @@ for value.
 from __future__ import annotations
 
 import zipfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -71,7 +71,8 @@ def bound_set(ssp: Path) -> str:
 def bound_values(ssp: Path) -> dict[Port, Value]:
     """The values the archive's SSD binds, read from its SSV files: (component, variable) ->
     value."""
-    cast = {"Real": float, "Integer": int, "Boolean": lambda text: text == "true"}
+    cast: dict[str, Callable[[str], Value]] = {"Real": float, "Integer": int,
+                                               "Boolean": lambda text: text == "true"}
     out: dict[Port, Value] = {}
     with zipfile.ZipFile(ssp) as z:
         root = etree.fromstring(z.read("SystemStructure.ssd"))
@@ -199,3 +200,8 @@ def run_fmpy(ssp: Path, ports: Sequence[Port], stop_time: float, step: float = S
         raise RuntimeError(f"fmpy: {len(rows)} steps, expected {n}")
     values = {p: np.asarray(rows[".".join(p)], dtype=np.float64) for p in ports}
     return Run(np.asarray(rows["time"]) + step, values)
+
+
+RUNNERS: dict[str, Callable[..., Run]] = {"libcosim": run_libcosim, "ecos": run_ecos,
+                                         "fmpy": run_fmpy}
+"""engine name -> its runner (ssp, ports, stop_time, step, ...)."""
