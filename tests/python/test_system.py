@@ -1,4 +1,5 @@
-"""The commute system (drive cycle -> scooter <-> road unit) as SSP and OSP, under two engines.
+"""The commute system (drive cycle -> scooter <-> road unit) as SSP and OSP, under libcosim,
+Ecos and fmpy's SSP runner.
 
 The archives are built from the FMUs in target/fmu/ (or $ESCOOTER_FMU_DIR) into a temporary
 folder by escooter_tools.system.build. Each run covers the first 20 s: the start from
