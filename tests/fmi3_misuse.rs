@@ -453,8 +453,9 @@ fn still_usable(s: &Slave3) {
             s.update_discrete_states();
             assert_eq!(unsafe { fmi3EnterContinuousTimeMode(s.c) }, fmi3OK);
             assert_eq!(unsafe { fmi3SetTime(s.c, 0.01) }, fmi3OK);
-            let mut dx = [f64::NAN; 37];
-            let status = unsafe { fmi3GetContinuousStateDerivatives(s.c, dx.as_mut_ptr(), 37) };
+            let mut dx = [f64::NAN; escooter::model::continuous::STATES];
+            let status =
+                unsafe { fmi3GetContinuousStateDerivatives(s.c, dx.as_mut_ptr(), dx.len()) };
             assert_eq!(status, fmi3OK, "{}", s.last_message());
             assert!(dx.iter().all(|d| d.is_finite()));
         }

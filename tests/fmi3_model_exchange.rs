@@ -1,4 +1,4 @@
-//! FMI 3.0 Model Exchange through the C ABI, in process: a master integrating the 37 states
+//! FMI 3.0 Model Exchange through the C ABI, in process: a master integrating the continuous states
 //! with classical Runge-Kutta and handling the contact changes as state events at the end of
 //! the step that saw an indicator change sign. The same master over FMI 2.0 Model Exchange
 //! gives the same outputs at every step (issue #17: within 1e-9); against Co-Simulation the
@@ -19,7 +19,7 @@ use escooter::fmi3::ffi::*;
 use escooter::fmi3::state_machine::{Interface, State};
 use fmi3_common::*;
 
-const NX: usize = 37;
+const NX: usize = escooter::model::continuous::STATES;
 const NZ: usize = 2;
 
 /// What a Model Exchange master needs of an instance in Continuous-Time Mode.

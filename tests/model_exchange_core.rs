@@ -173,3 +173,126 @@ fn rk4(ride: &mut ContinuousRide, t: f64, h: f64) {
     ride.set_time(t + h).unwrap();
     ride.set_state(&x).unwrap();
 }
+
+/// RK4 at 0.1 ms over `seconds`, the master's events at every tick of the sample clock, the
+/// speed set before each step by `speed(t)`; Co-Simulation stepped at the ticks with the same
+/// speeds. Returns both rides' outputs at the end.
+fn ride_with_ticks(
+    params: &Params,
+    seconds: f64,
+    speed: impl Fn(f64) -> f64,
+) -> (Outputs, Outputs, f64) {
+    let inputs = Inputs {
+        speed: speed(0.0),
+        ..Inputs::default()
+    };
+    let mut ride = ContinuousRide::new(params, inputs, 0.0).unwrap();
+    let mut sim = Simulator::new(params, inputs, 0.0).unwrap();
+    let period = ride.sample_period();
+    let h = period / 5.0;
+    let ticks = (seconds / period).round() as usize;
+    let mut t = 0.0;
+    let mut worst_accel = 0.0f64;
+    ride.event_update();
+    // Model Exchange's acceleration from the last tick on, against Co-Simulation's over the
+    // same period (reported at its end).
+    let mut me_accel = 0.0;
+    for k in 1..=ticks {
+        sim.advance(period).unwrap();
+        worst_accel = worst_accel.max((sim.vehicle_acceleration() - me_accel).abs());
+        for _ in 0..5 {
+            rk4(&mut ride, t, h);
+            t += h;
+        }
+        t = k as f64 * period;
+        ride.set_time(t).unwrap();
+        ride.completed_step();
+        // The speed of the next period, set where the master's time event is.
+        let v = speed(t);
+        ride.set_inputs(Inputs {
+            speed: v,
+            ..ride.inputs()
+        })
+        .unwrap();
+        ride.enter_event();
+        ride.event_update();
+        me_accel = Outputs::of(&ride).vehicle_a_x;
+        sim.set_inputs(Inputs {
+            speed: v,
+            ..sim.inputs()
+        })
+        .unwrap();
+    }
+    (Outputs::of(&ride), Outputs::of(&sim), worst_accel)
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// The hand-arm chain and the daily exposure, discrete states of Model Exchange stepped at the
+/// ticks, agree with Co-Simulation on a constant-speed ride.
+#[test]
+fn hand_arm_and_exposure_in_model_exchange_match_co_simulation() {
+    let params = Params {
+        tire_liftoff: false,
+        ..Params::default()
+    };
+    let (me, cs, _) = ride_with_ticks(&params, 3.0, |_| 20.0 / 3.6);
+    println!("ME {:?}\nCS {:?}", me.hands, cs.hands);
+    assert!(cs.hands.a_hv > 0.1, "a real ride: {:?}", cs.hands);
+    for (a, b, what) in [
+        (me.hands.ahw_z_rms, cs.hands.ahw_z_rms, "hands.ahw_z_rms"),
+        (me.hands.ahw_x_rms, cs.hands.ahw_x_rms, "hands.ahw_x_rms"),
+        (me.hands.a_hv, cs.hands.a_hv, "hands.a_hv"),
+        (me.exposure.hav_a8, cs.exposure.hav_a8, "exposure.hav_a8"),
+        (me.exposure.wbv_a8, cs.exposure.wbv_a8, "exposure.wbv_a8"),
+        (me.feet.awz_rms, cs.feet.awz_rms, "feet.awz_rms"),
+    ] {
+        assert!(rel(a, b) < 1e-4, "{what}: ME {a} vs CS {b}");
+    }
+    assert!((me.hands.ahw_z - cs.hands.ahw_z).abs() < 1e-4 * cs.hands.ahw_z_rms);
+}
+
+/// Braking reaches Model Exchange: the speed's change between ticks is the acceleration over
+/// the next period, as in Co-Simulation stepped at the ticks, with its load transfer and its
+/// Wd-weighted part of `a_x`.
+#[test]
+fn braking_in_model_exchange_matches_co_simulation() {
+    let params = Params {
+        tire_liftoff: false,
+        ..Params::default()
+    };
+    let v0 = 20.0 / 3.6;
+    let speed = |t: f64| {
+        if t < 0.5 {
+            v0
+        } else {
+            (v0 - 3.0 * (t - 0.5)).max(0.0)
+        }
+    };
+    let (me, cs, worst_accel) = ride_with_ticks(&params, 2.0, speed);
+    println!(
+        "ME a_x {} rear {}; CS a_x {} rear {}",
+        me.vehicle_a_x, me.tire_rear_force, cs.vehicle_a_x, cs.tire_rear_force
+    );
+    assert!(
+        worst_accel < 1e-9,
+        "vehicle.a_x differs by {worst_accel:e} m/s2"
+    );
+    assert!(
+        (cs.vehicle_a_x + 3.0).abs() < 1e-9,
+        "braking at 3 m/s2: {}",
+        cs.vehicle_a_x
+    );
+    for (a, b, what) in [
+        (me.feet.awx_rms, cs.feet.awx_rms, "feet.awx_rms"),
+        (me.feet.awz_rms, cs.feet.awz_rms, "feet.awz_rms"),
+        (me.tire_rear_force, cs.tire_rear_force, "tire.rear_force"),
+        (me.tire_front_force, cs.tire_front_force, "tire.front_force"),
+        (me.hands.ahw_x_rms, cs.hands.ahw_x_rms, "hands.ahw_x_rms"),
+        (me.distance, cs.distance, "distance"),
+    ] {
+        assert!(rel(a, b) < 1e-4, "{what}: ME {a} vs CS {b}");
+    }
+}

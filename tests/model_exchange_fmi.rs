@@ -150,7 +150,10 @@ const NAMES: [&str; 4] = ["comfort.index", "feet.awz_rms", "health.index", "dist
 #[test]
 fn rk4_through_the_fmi_crate_matches_co_simulation() {
     let import = fmu();
-    assert_eq!(import.model_description().num_states(), 37);
+    assert_eq!(
+        import.model_description().num_states(),
+        escooter::model::continuous::STATES
+    );
     let mut me = MeRide::new(&import, 2e-6, false);
     let h = 1e-4;
     for k in 0..20_000 {

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use super::ffi::{fmi2EventInfo, fmi2OK};
+use super::ffi::{fmi2Boolean, fmi2EventInfo, fmi2OK, fmi2True};
 use super::me::Exchange;
 use super::slave::{unknown, Slave};
 pub use super::slave::{CallResult, Failure};
@@ -488,17 +488,22 @@ impl Exchange for Scooter {
         Ok(fmi2OK)
     }
 
-    /// A contact change switches the mode; nothing else is discrete, and the continuous
-    /// states do not jump.
+    /// Ticks of the sample clock and contact changes; a contact change is reported as changed
+    /// states (their values do not jump, but their derivatives' form does, and a master that
+    /// restarts only on changed states must restart there).
     fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> CallResult {
-        self.ride_mut()?.event_update();
-        *info = fmi2EventInfo::default();
+        let update = self.ride_mut()?.event_update();
+        *info = fmi2EventInfo {
+            valuesOfContinuousStatesChanged: fmi2Boolean::from(update.restart),
+            nextEventTimeDefined: fmi2True,
+            nextEventTime: update.next_time_event,
+            ..fmi2EventInfo::default()
+        };
         Ok(fmi2OK)
     }
 
     fn completed_integrator_step(&mut self) -> Result<bool, Failure> {
-        self.ride_mut()?.completed_step();
-        Ok(false)
+        Ok(self.ride_mut()?.completed_step())
     }
 
     fn set_time(&mut self, time: f64) -> CallResult {

@@ -4,7 +4,9 @@ use std::sync::OnceLock;
 
 use super::description::{self, ExchangeInfo, ModelInfo, ScalarVariable, Start};
 use super::variables::{direct_dependencies, Access, Variable, STATE_VRS, UNITS, VARIABLES};
-use crate::model::continuous::{DISTANCE, EVENT_INDICATORS, INT2, PLANT_STATES, STATES};
+use crate::model::continuous::{
+    ACCEL_FILTER, DISTANCE, EVENT_INDICATORS, INT2, PLANT_STATES, STATES,
+};
 use crate::model::dynamics::MECH;
 use crate::model::outputs::Part;
 
@@ -39,19 +41,22 @@ fn scalar(v: &Variable) -> ScalarVariable {
         description: v.description,
         dependencies: direct_dependencies(v)
             .map(|input| input.vr)
-            .chain(state_dependencies(v).map(|i| STATE_VRS[i]))
+            .chain(state_dependencies(v).into_iter().map(|i| STATE_VRS[i]))
             .collect(),
     }
 }
 
 /// The continuous states an output depends on (knowns of Model Exchange): the motion on the
 /// mechanics and, through the road, the distance; the ISO results on the filters and the
-/// integrals.
-fn state_dependencies(v: &Variable) -> impl Iterator<Item = usize> {
+/// integrals (the longitudinal channels on the filter of the vehicle acceleration too).
+fn state_dependencies(v: &Variable) -> Vec<usize> {
     match v.access {
-        Access::Output(Part::Motion, ..) => (0..MECH).chain(DISTANCE..DISTANCE + 1),
-        Access::Output(Part::Iso, ..) => (MECH..PLANT_STATES).chain(INT2..DISTANCE),
-        _ => (0..0).chain(0..0),
+        Access::Output(Part::Motion, ..) => (0..MECH).chain(DISTANCE..DISTANCE + 1).collect(),
+        Access::Output(Part::Iso, ..) => (MECH..PLANT_STATES)
+            .chain(INT2..DISTANCE)
+            .chain(ACCEL_FILTER..STATES)
+            .collect(),
+        _ => Vec::new(),
     }
 }
 

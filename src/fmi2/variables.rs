@@ -1,7 +1,7 @@
 //! The one table of FMI variables: it drives modelDescription.xml, get/set by value
 //! reference and the documentation page.
 
-use crate::model::continuous::{INT2, INT4, STATES};
+use crate::model::continuous::{ACCEL_FILTER, INT2, INT4, STATES};
 use crate::model::iso2631::HealthEquation;
 use crate::model::limits::{self, Range};
 use crate::model::outputs::Part;
@@ -468,6 +468,12 @@ pub static VARIABLES: &[Variable] = &[
     state!("feet.awx_int4", 641, INT4 + 1, "m4/s7", "Integral of feet.awx^4 since the start"),
     state!("seat.awz_int4", 642, INT4 + 2, "m4/s7", "Integral of seat.awz^4 since the start"),
     state!("seat.awx_int4", 643, INT4 + 3, "m4/s7", "Integral of seat.awx^4 since the start"),
+    state!("filter.wd_accel[1]", 660, ACCEL_FILTER + 0, "m/s2", "Wd filter of the vehicle acceleration, state 1"),
+    state!("filter.wd_accel[2]", 661, ACCEL_FILTER + 1, "m/s2", "Wd filter of the vehicle acceleration, state 2"),
+    state!("filter.wd_accel[3]", 662, ACCEL_FILTER + 2, "m/s2", "Wd filter of the vehicle acceleration, state 3"),
+    state!("filter.wd_accel[4]", 663, ACCEL_FILTER + 3, "m/s2", "Wd filter of the vehicle acceleration, state 4"),
+    state!("filter.wd_accel[5]", 664, ACCEL_FILTER + 4, "m/s2", "Wd filter of the vehicle acceleration, state 5"),
+    state!("filter.wd_accel[6]", 665, ACCEL_FILTER + 5, "m/s2", "Wd filter of the vehicle acceleration, state 6"),
     indicator!("tire.front_indicator", 650, 0, "Event indicator of the front tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without"),
     indicator!("tire.rear_indicator", 651, 1, "Event indicator of the rear tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without"),
     derivative!("body.z", 0, "m/s"),
@@ -507,6 +513,12 @@ pub static VARIABLES: &[Variable] = &[
     derivative!("seat.awz_int4", 34, "m4/s8"),
     derivative!("seat.awx_int4", 35, "m4/s8"),
     derivative!("distance", 36, "m/s"),
+    derivative!("filter.wd_accel[1]", 37, "m/s3"),
+    derivative!("filter.wd_accel[2]", 38, "m/s3"),
+    derivative!("filter.wd_accel[3]", 39, "m/s3"),
+    derivative!("filter.wd_accel[4]", 40, "m/s3"),
+    derivative!("filter.wd_accel[5]", 41, "m/s3"),
+    derivative!("filter.wd_accel[6]", 42, "m/s3"),
 ];
 
 /// Value reference of each continuous state's variable, in state order: the mechanics (the
@@ -520,6 +532,7 @@ pub static STATE_VRS: [u32; STATES] = [
     630, 631, 632, 633, // integrals of a_w^2
     640, 641, 642, 643, // integrals of a_w^4
     572, // distance
+    660, 661, 662, 663, 664, 665, // Wd of the vehicle acceleration
 ];
 
 /// The variable with a value reference and base type.

@@ -44,7 +44,7 @@ pub unsafe fn instantiate<M: Fmi3Slave>(
 }
 
 /// fmi3UpdateDiscreteStates: every output argument is checked before the update and set
-/// after it. This FMU has no time events, so `nextEventTimeDefined` is always false.
+/// after it.
 ///
 /// # Safety
 /// The six pointers must be null or writable.

@@ -164,6 +164,16 @@ impl ChainPlant {
         }
     }
 
+    /// The chain's continuous system in `mode` (mechanics, then the two `Wh` filters).
+    pub fn system(&self, mode: ContactMode) -> &LinearSystem {
+        &self.systems[mode.index()]
+    }
+
+    /// The chain's column of the vehicle acceleration (`x' = ... + ba a`).
+    pub fn accel_column(&self) -> &nalgebra::DVector<f64> {
+        &self.accel_column
+    }
+
     /// The chain's rows of a step of length `h` in `mode`.
     pub fn step(&self, mode: ContactMode, h: f64) -> HandStep {
         let s = &self.systems[mode.index()];

@@ -32,12 +32,13 @@ def test_both_interfaces_are_declared(fmu):
     assert md.coSimulation is not None and md.modelExchange is not None
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == "escooter"
     assert md.modelExchange.providesDirectionalDerivative
-    assert md.numberOfContinuousStates == 37
+    assert md.numberOfContinuousStates == 43
     assert md.numberOfEventIndicators == 2
     states = [d.variable.derivative.name for d in md.derivatives]
     assert states[:6] == ["body.z", "body.pitch", "wheel_front.z", "body.vz",
                           "body.pitch_rate", "wheel_front.vz"]
-    assert states[-1] == "distance"
+    assert states[36] == "distance"
+    assert states[37:] == [f"filter.wd_accel[{i}]" for i in range(1, 7)]
 
 
 @pytest.mark.parametrize("phi0,liftoff", [(AB, False), (CD, False), (AB, True)],

@@ -2,9 +2,10 @@
 //! `x' = A x + B u + Bd u' + bc` for the plant (`docs/model.md#mechanics`), `a_w^2` and `a_w^4`
 //! for the ISO integrals of each channel, and the speed for the distance.
 
-use super::states::{StateVector, DISTANCE, INT2, INT4, PLANT_STATES};
-use crate::model::dynamics::{ContactMode, RoadSample, CHANNEL_COUNT};
+use super::states::{StateVector, ACCEL_FILTER, DISTANCE, INT2, INT4, PLANT_STATES};
+use crate::model::dynamics::{Axis, ContactMode, RoadSample, CHANNELS, CHANNEL_COUNT};
 use crate::model::plant::Plant;
+use crate::model::vehicle_accel::WD_ORDER;
 
 /// The plant's system of one contact mode, row-major over the plant's states.
 #[derive(Clone, Debug)]
@@ -26,11 +27,8 @@ pub(super) struct ModeSystem {
 pub struct Drive {
     /// Forward speed [m/s].
     pub speed: f64,
-    /// Longitudinal acceleration [m/s2]: the place where the vehicle's own acceleration
-    /// enters the derivatives (through the plant's column `ba`). Model Exchange has no input
-    /// derivatives, so an imported scooter sees the speed held between the master's updates
-    /// of it, and this is 0 (the Wd filter of the `a` term of `a_x` then stays at rest and
-    /// is no state here).
+    /// Longitudinal acceleration [m/s2], held between ticks of the sample clock: it enters
+    /// the plant through its column `ba` and feeds the Wd filter of its own part of `a_x`.
     pub acceleration: f64,
 }
 
@@ -40,6 +38,12 @@ pub struct Rhs {
     pub(super) modes: Vec<ModeSystem>,
     /// Per channel, the weighted acceleration as a row over the plant's states.
     pub(super) weighted: [[f64; PLANT_STATES]; CHANNEL_COUNT],
+    /// Wd of the vehicle acceleration, `y' = A y + b a`, row-major.
+    pub(super) accel_a: [f64; WD_ORDER * WD_ORDER],
+    pub(super) accel_b: [f64; WD_ORDER],
+    /// Its output row, and per channel its weight (1 for the longitudinal ones).
+    pub(super) accel_c: [f64; WD_ORDER],
+    pub(super) accel_weight: [f64; CHANNEL_COUNT],
 }
 
 impl Rhs {
@@ -68,13 +72,43 @@ impl Rhs {
                 }
             }
         }
-        Rhs { modes, weighted }
+        let f = &plant.accel_filter;
+        Rhs {
+            modes,
+            weighted,
+            accel_a: std::array::from_fn(|k| f.a[(k / WD_ORDER, k % WD_ORDER)]),
+            accel_b: std::array::from_fn(|i| f.b[i]),
+            accel_c: std::array::from_fn(|i| f.c[i]),
+            accel_weight: CHANNELS.map(|(_, axis)| if axis == Axis::X { 1.0 } else { 0.0 }),
+        }
     }
 
     /// The weighted acceleration of every ISO channel in state `x`.
     pub fn weighted(&self, x: &StateVector) -> [f64; CHANNEL_COUNT] {
-        self.weighted
-            .map(|row| row.iter().zip(&x[..PLANT_STATES]).map(|(r, v)| r * v).sum())
+        let wa: f64 = self
+            .accel_c
+            .iter()
+            .zip(&x[ACCEL_FILTER..])
+            .map(|(c, y)| c * y)
+            .sum();
+        let mut aw = self
+            .weighted
+            .map(|row| row.iter().zip(&x[..PLANT_STATES]).map(|(r, v)| r * v).sum());
+        for (aw, w) in aw.iter_mut().zip(self.accel_weight) {
+            *aw += w * wa;
+        }
+        aw
+    }
+
+    /// The weight of state `j` in the weighted acceleration of channel `c`.
+    pub(super) fn weight(&self, c: usize, j: usize) -> f64 {
+        if j < PLANT_STATES {
+            self.weighted[c][j]
+        } else if j >= ACCEL_FILTER {
+            self.accel_weight[c] * self.accel_c[j - ACCEL_FILTER]
+        } else {
+            0.0
+        }
     }
 
     /// `dx/dt` in `mode` with the road `road` under the wheels.
@@ -103,5 +137,10 @@ impl Rhs {
             out[INT4 + c] = aw2 * aw2;
         }
         out[DISTANCE] = drive.speed;
+        for (i, o) in out[ACCEL_FILTER..].iter_mut().enumerate() {
+            let row = &self.accel_a[i * WD_ORDER..(i + 1) * WD_ORDER];
+            let ay: f64 = row.iter().zip(&x[ACCEL_FILTER..]).map(|(a, y)| a * y).sum();
+            *o = ay + self.accel_b[i] * a;
+        }
     }
 }

@@ -4,8 +4,9 @@
 //! `a_w^4` of a linear `a_w`.
 
 use super::derivatives::Rhs;
-use super::states::{StateVector, DISTANCE, INT2, INT4, PLANT_STATES, STATES};
+use super::states::{StateVector, ACCEL_FILTER, DISTANCE, INT2, INT4, PLANT_STATES, STATES};
 use crate::model::dynamics::{ContactMode, CHANNEL_COUNT};
+use crate::model::vehicle_accel::WD_ORDER;
 
 /// A variable the derivatives are differentiated with respect to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,12 +48,14 @@ impl Rhs {
                 for (i, o) in out[..PLANT_STATES].iter_mut().enumerate() {
                     *o = sys.a[i * PLANT_STATES + j];
                 }
-                let aw = self.weighted(x);
-                for c in 0..CHANNEL_COUNT {
-                    let w = self.weighted[c][j];
-                    out[INT2 + c] = 2.0 * aw[c] * w;
-                    out[INT4 + c] = 4.0 * aw[c] * aw[c] * aw[c] * w;
+                self.integrand_column(x, j, out);
+            }
+            Known::State(j) if j >= ACCEL_FILTER => {
+                let k = j - ACCEL_FILTER;
+                for (i, o) in out[ACCEL_FILTER..].iter_mut().enumerate() {
+                    *o = self.accel_a[i * WD_ORDER + k];
                 }
+                self.integrand_column(x, j, out);
             }
             Known::State(DISTANCE) => {
                 for (i, o) in out[..PLANT_STATES].iter_mut().enumerate() {
@@ -77,6 +80,16 @@ impl Rhs {
                 }
                 out[DISTANCE] = 1.0;
             }
+        }
+    }
+
+    /// The integrands' column of state `j`: `2 a_w w` and `4 a_w^3 w`, `w` its weight in `a_w`.
+    fn integrand_column(&self, x: &StateVector, j: usize, out: &mut StateVector) {
+        let aw = self.weighted(x);
+        for c in 0..CHANNEL_COUNT {
+            let w = self.weight(c, j);
+            out[INT2 + c] = 2.0 * aw[c] * w;
+            out[INT4 + c] = 4.0 * aw[c] * aw[c] * aw[c] * w;
         }
     }
 

@@ -4,8 +4,10 @@
 
 use std::sync::Arc;
 
+use super::clock::SampleClock;
 use super::derivatives::{Drive, Rhs};
 use super::events::{self, EVENT_INDICATORS};
+use super::hands::SampledHands;
 use super::jacobian::{Known, RoadPartials};
 use super::states::{StateVector, DISTANCE, INT2, INT4, MECH_STATES, PLANT_STATES, STATES};
 use super::window::RunningWindow;
@@ -36,6 +38,25 @@ pub struct ContinuousRide {
     window: RunningWindow<CHANNEL_COUNT>,
     /// Largest `|a_w|` at completed steps and events.
     peak: [f64; CHANNEL_COUNT],
+    /// Time events of the discrete part.
+    clock: SampleClock,
+    /// The hand-arm chain, stepped at the discrete instants.
+    hands: SampledHands,
+    /// The vehicle acceleration since the last tick [m/s2], and the speed and elapsed time
+    /// it was taken from: each tick spreads the speed's change since the one before over the
+    /// next period, as a Co-Simulation step spreads it over the next step.
+    accel: f64,
+    speed_at_tick: f64,
+    tick_elapsed: f64,
+}
+
+/// What an event update changed, and when the next time event is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EventUpdate {
+    /// The master must restart its integration: a contact change switched the derivatives.
+    pub restart: bool,
+    /// Time of the next tick of the sample clock.
+    pub next_time_event: f64,
 }
 
 impl ContinuousRide {
@@ -48,6 +69,7 @@ impl ContinuousRide {
             return Err(format!("start time {start_time} is not finite"));
         }
         let plant = Arc::new(Plant::new(params));
+        let clock = SampleClock::new(&plant, &[], start_time);
         let mut ride = ContinuousRide {
             rhs: Arc::new(Rhs::new(&plant)),
             road: RoadProfile::new(&params.road)?,
@@ -64,12 +86,18 @@ impl ContinuousRide {
             },
             window: RunningWindow::new(MTVV_WINDOW),
             peak: [0.0; CHANNEL_COUNT],
+            hands: SampledHands::new(&plant, clock.period()),
+            accel: 0.0,
+            speed_at_tick: inputs.speed,
+            tick_elapsed: 0.0,
+            clock,
             plant,
         };
         let road = ride.road_now();
         let x0 = ride.plant.equilibrium_state(road.front, road.rear)?;
         ride.x[..PLANT_STATES].copy_from_slice(x0.as_slice());
         ride.mode = ride.plant.contact_mode(&ride.x, &road);
+        ride.hands.start(&ride.x[..MECH_STATES], road, ride.mode);
         Ok(ride)
     }
 
@@ -134,6 +162,10 @@ impl ContinuousRide {
             speed_rate: 0.0,
             ..inputs
         };
+        if self.elapsed() <= 0.0 {
+            // Before time has moved, a speed is the initial condition, not a change of it.
+            self.speed_at_tick = inputs.speed;
+        }
         Ok(())
     }
 
@@ -141,7 +173,7 @@ impl ContinuousRide {
     pub fn drive(&self) -> Drive {
         Drive {
             speed: self.inputs.speed,
-            acceleration: 0.0,
+            acceleration: self.accel,
         }
     }
 
@@ -211,9 +243,16 @@ impl ContinuousRide {
             .directional(self.mode, &self.x, &partials, knowns, out);
     }
 
-    /// fmi2CompletedIntegratorStep: the master accepted the state, so it is sampled.
-    pub fn completed_step(&mut self) {
+    /// fmi2CompletedIntegratorStep: the master accepted the state, so it is sampled; true if
+    /// the step passed a tick of the sample clock (a master that did not stop there).
+    pub fn completed_step(&mut self) -> bool {
         self.sample();
+        self.clock.due(self.time)
+    }
+
+    /// Seconds between ticks of the sample clock.
+    pub fn sample_period(&self) -> f64 {
+        self.clock.period()
     }
 
     /// fmi2EnterEventMode: the state before the event is sampled.
@@ -221,8 +260,55 @@ impl ContinuousRide {
         self.sample();
     }
 
-    /// fmi2NewDiscreteStates: chooses the contact mode anew; true if it changed.
-    pub fn event_update(&mut self) -> bool {
+    /// fmi2NewDiscreteStates: takes the ticks the time has reached and chooses the contact
+    /// mode anew. A new mode switches the derivatives' form (their second derivative jumps),
+    /// so the master is asked to restart its integration rather than carry its history across.
+    pub fn event_update(&mut self) -> EventUpdate {
+        let restart = self.choose_mode();
+        let road = self.road_now();
+        let accel = self.drive().acceleration;
+        self.hands.instant(
+            &self.plant,
+            self.elapsed(),
+            road,
+            accel,
+            &self.x[..MECH_STATES],
+            self.mode,
+        );
+        let mut ticked = false;
+        while self.clock.due(self.time) {
+            self.clock.tick();
+            ticked = true;
+        }
+        let mut accel_changed = false;
+        if ticked {
+            let accel = self.accel_since_tick();
+            accel_changed = accel != self.accel;
+            self.accel = accel;
+        }
+        EventUpdate {
+            restart: restart || accel_changed,
+            next_time_event: self.clock.next(),
+        }
+    }
+
+    /// The acceleration from the last tick on: the speed's change since then over the time
+    /// since then.
+    fn accel_since_tick(&mut self) -> f64 {
+        let elapsed = self.elapsed();
+        let dt = elapsed - self.tick_elapsed;
+        let dv = self.inputs.speed - self.speed_at_tick;
+        self.speed_at_tick = self.inputs.speed;
+        self.tick_elapsed = elapsed;
+        if dt > 0.0 {
+            dv / dt
+        } else {
+            0.0
+        }
+    }
+
+    /// Chooses the contact mode at an event; true if it changed.
+    fn choose_mode(&mut self) -> bool {
         let mut dx = [0.0; STATES];
         self.derivatives(&mut dx);
         let mode = events::mode_at_event(
@@ -272,10 +358,9 @@ impl RideState for ContinuousRide {
     fn vehicle_acceleration(&self) -> f64 {
         self.drive().acceleration
     }
-    /// The hand-arm `Wh` filters are not among the Model Exchange states: zero here
-    /// (`docs/model.md#hand-arm`).
+    /// The chain as of the last discrete instant, its r.m.s. held to now.
     fn hands(&self) -> HandsIso {
-        HandsIso::default()
+        self.hands.results(self.elapsed())
     }
     /// r.m.s. and VDV from the integral states, MTVV as sampled, the peak including now.
     fn channel_stats(&self) -> ChannelStats {

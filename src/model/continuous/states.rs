@@ -2,6 +2,7 @@
 //! rough road, for the integrator's absolute tolerances).
 
 use crate::model::dynamics::{CHANNEL_COUNT, MECH};
+use crate::model::vehicle_accel::WD_ORDER;
 
 /// States of the coupled plant: the mechanics and the Wk (heave), Wk (pitch) and Wd (pitch)
 /// filters of 8, 8 and 6 states ([`crate::model::weighting::state_space`]).
@@ -15,8 +16,11 @@ pub const INT2: usize = PLANT_STATES;
 pub const INT4: usize = INT2 + CHANNEL_COUNT;
 /// The distance travelled [m].
 pub const DISTANCE: usize = INT4 + CHANNEL_COUNT;
+/// First state of the Wd filter of the vehicle acceleration's own part of every `a_x`
+/// (after the distance, so that the other states keep the places they have at constant speed).
+pub const ACCEL_FILTER: usize = DISTANCE + 1;
 /// Number of continuous states.
-pub const STATES: usize = DISTANCE + 1;
+pub const STATES: usize = ACCEL_FILTER + WD_ORDER;
 
 /// One value per continuous state.
 pub type StateVector = [f64; STATES];
@@ -29,5 +33,6 @@ pub fn nominals() -> StateVector {
     n[..3].fill(1e-3);
     n[3..MECH].fill(1e-2);
     n[MECH..PLANT_STATES].fill(0.1);
+    n[ACCEL_FILTER..].fill(0.1);
     n
 }
