@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{abd420ab-a9d4-b509-658e-c9537288ddd8}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{dae418e1-0f63-8429-f4c6-c2fbb214f8b0}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -254,6 +254,12 @@
     <Float64 name="feet.awx_int4" valueReference="641" description="Integral of feet.awx^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
     <Float64 name="seat.awz_int4" valueReference="642" description="Integral of seat.awz^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
     <Float64 name="seat.awx_int4" valueReference="643" description="Integral of seat.awx^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
+    <Float64 name="filter.wd_accel[1]" valueReference="660" description="Wd filter of the vehicle acceleration, state 1 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[2]" valueReference="661" description="Wd filter of the vehicle acceleration, state 2 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[3]" valueReference="662" description="Wd filter of the vehicle acceleration, state 3 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[4]" valueReference="663" description="Wd filter of the vehicle acceleration, state 4 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[5]" valueReference="664" description="Wd filter of the vehicle acceleration, state 5 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[6]" valueReference="665" description="Wd filter of the vehicle acceleration, state 6 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
     <Float64 name="tire.front_indicator" valueReference="650" description="Event indicator of the front tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated" declaredType="N"/>
     <Float64 name="tire.rear_indicator" valueReference="651" description="Event indicator of the rear tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated" declaredType="N"/>
     <Float64 name="der(body.z)" valueReference="700" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="560"/>
@@ -293,6 +299,12 @@
     <Float64 name="der(seat.awz_int4)" valueReference="734" description="Time derivative of seat.awz_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8" derivative="642"/>
     <Float64 name="der(seat.awx_int4)" valueReference="735" description="Time derivative of seat.awx_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8" derivative="643"/>
     <Float64 name="der(distance)" valueReference="736" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="572"/>
+    <Float64 name="der(filter.wd_accel[1])" valueReference="737" description="Time derivative of filter.wd_accel[1]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="660"/>
+    <Float64 name="der(filter.wd_accel[2])" valueReference="738" description="Time derivative of filter.wd_accel[2]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="661"/>
+    <Float64 name="der(filter.wd_accel[3])" valueReference="739" description="Time derivative of filter.wd_accel[3]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="662"/>
+    <Float64 name="der(filter.wd_accel[4])" valueReference="740" description="Time derivative of filter.wd_accel[4]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="663"/>
+    <Float64 name="der(filter.wd_accel[5])" valueReference="741" description="Time derivative of filter.wd_accel[5]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="664"/>
+    <Float64 name="der(filter.wd_accel[6])" valueReference="742" description="Time derivative of filter.wd_accel[6]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="665"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="500" dependencies="2 560 561 564 562 563 565 572"/>
@@ -301,34 +313,34 @@
     <Output valueReference="503" dependencies="2 560 561 564 562 563 565 572"/>
     <Output valueReference="504" dependencies="2 560 561 564 562 563 565 572"/>
     <Output valueReference="505" dependencies="2 560 561 564 562 563 565 572"/>
-    <Output valueReference="510" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="511" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="512" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="513" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="514" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="515" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="516" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="517" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="518" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="519" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="520" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="530" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="531" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="532" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="533" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="534" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="535" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="536" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="537" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="538" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="539" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="540" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="550" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="551" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="552" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="553" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="554" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="555" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
+    <Output valueReference="510" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="511" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="512" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="513" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="514" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="515" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="516" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="517" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="518" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="519" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="520" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="530" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="531" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="532" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="533" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="534" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="535" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="536" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="537" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="538" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="539" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="540" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="550" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="551" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="552" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="553" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="554" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="555" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
     <Output valueReference="560" dependencies="560 561 564 562 563 565 572"/>
     <Output valueReference="561" dependencies="560 561 564 562 563 565 572"/>
     <Output valueReference="562" dependencies="560 561 564 562 563 565 572"/>
@@ -396,6 +408,12 @@
     <ContinuousStateDerivative valueReference="734"/>
     <ContinuousStateDerivative valueReference="735"/>
     <ContinuousStateDerivative valueReference="736"/>
+    <ContinuousStateDerivative valueReference="737"/>
+    <ContinuousStateDerivative valueReference="738"/>
+    <ContinuousStateDerivative valueReference="739"/>
+    <ContinuousStateDerivative valueReference="740"/>
+    <ContinuousStateDerivative valueReference="741"/>
+    <ContinuousStateDerivative valueReference="742"/>
     <InitialUnknown valueReference="300"/>
     <InitialUnknown valueReference="301"/>
     <InitialUnknown valueReference="500"/>
@@ -492,6 +510,12 @@
     <InitialUnknown valueReference="641"/>
     <InitialUnknown valueReference="642"/>
     <InitialUnknown valueReference="643"/>
+    <InitialUnknown valueReference="660"/>
+    <InitialUnknown valueReference="661"/>
+    <InitialUnknown valueReference="662"/>
+    <InitialUnknown valueReference="663"/>
+    <InitialUnknown valueReference="664"/>
+    <InitialUnknown valueReference="665"/>
     <InitialUnknown valueReference="700"/>
     <InitialUnknown valueReference="701"/>
     <InitialUnknown valueReference="702"/>
@@ -529,6 +553,12 @@
     <InitialUnknown valueReference="734"/>
     <InitialUnknown valueReference="735"/>
     <InitialUnknown valueReference="736"/>
+    <InitialUnknown valueReference="737"/>
+    <InitialUnknown valueReference="738"/>
+    <InitialUnknown valueReference="739"/>
+    <InitialUnknown valueReference="740"/>
+    <InitialUnknown valueReference="741"/>
+    <InitialUnknown valueReference="742"/>
     <EventIndicator valueReference="650"/>
     <EventIndicator valueReference="651"/>
   </ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{326174bd-8c4d-d525-bc12-d6d7a91d45eb}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{e3418aea-118f-2ce8-a3bc-7146e84b1b5d}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -495,6 +495,24 @@
     <ScalarVariable name="seat.awx_int4" valueReference="643" description="Integral of seat.awx^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s7"/>
     </ScalarVariable>
+    <ScalarVariable name="filter.wd_accel[1]" valueReference="660" description="Wd filter of the vehicle acceleration, state 1 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="filter.wd_accel[2]" valueReference="661" description="Wd filter of the vehicle acceleration, state 2 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="filter.wd_accel[3]" valueReference="662" description="Wd filter of the vehicle acceleration, state 3 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="filter.wd_accel[4]" valueReference="663" description="Wd filter of the vehicle acceleration, state 4 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="filter.wd_accel[5]" valueReference="664" description="Wd filter of the vehicle acceleration, state 5 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="filter.wd_accel[6]" valueReference="665" description="Wd filter of the vehicle acceleration, state 6 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <ScalarVariable name="tire.front_indicator" valueReference="650" description="Event indicator of the front tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
@@ -612,6 +630,24 @@
     <ScalarVariable name="der(distance)" valueReference="736" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="91"/>
     </ScalarVariable>
+    <ScalarVariable name="der(filter.wd_accel[1])" valueReference="737" description="Time derivative of filter.wd_accel[1]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="139"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(filter.wd_accel[2])" valueReference="738" description="Time derivative of filter.wd_accel[2]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="140"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(filter.wd_accel[3])" valueReference="739" description="Time derivative of filter.wd_accel[3]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="141"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(filter.wd_accel[4])" valueReference="740" description="Time derivative of filter.wd_accel[4]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="142"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(filter.wd_accel[5])" valueReference="741" description="Time derivative of filter.wd_accel[5]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="143"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(filter.wd_accel[6])" valueReference="742" description="Time derivative of filter.wd_accel[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="144"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -621,34 +657,34 @@
       <Unknown index="48" dependencies="2 79 80 83 81 82 84 91"/>
       <Unknown index="49" dependencies="2 79 80 83 81 82 84 91"/>
       <Unknown index="50" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="51" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="52" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="53" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="54" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="55" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="56" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="57" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="58" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="59" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="60" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="61" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="62" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="63" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="64" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="65" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="66" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="67" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="68" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="69" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="70" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="71" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="72" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="73" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="74" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="75" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="76" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="77" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="78" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
+      <Unknown index="51" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="52" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="53" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="54" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="55" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="56" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="57" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="58" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="59" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="60" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="61" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="62" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="63" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="64" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="65" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="66" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="67" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="68" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="69" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="70" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="71" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="72" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="73" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="74" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="75" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="76" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="77" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="78" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="79" dependencies="79 80 83 81 82 84 91"/>
       <Unknown index="80" dependencies="79 80 83 81 82 84 91"/>
       <Unknown index="81" dependencies="79 80 83 81 82 84 91"/>
@@ -681,12 +717,6 @@
       <Unknown index="108" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
       <Unknown index="147"/>
       <Unknown index="148"/>
       <Unknown index="149"/>
@@ -718,6 +748,18 @@
       <Unknown index="175"/>
       <Unknown index="176"/>
       <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="43"/>
@@ -816,12 +858,12 @@
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
       <Unknown index="141"/>
       <Unknown index="142"/>
       <Unknown index="143"/>
       <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
       <Unknown index="147"/>
       <Unknown index="148"/>
       <Unknown index="149"/>
@@ -853,6 +895,18 @@
       <Unknown index="175"/>
       <Unknown index="176"/>
       <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,6 +17,9 @@ const MAX_HALVINGS: u32 = 10;
 /// A time within this fraction of the period before a tick has reached it (a master's stop
 /// time rounded to just below the tick).
 const REACHED: f64 = 1e-6;
+/// Growth rate [1/s] that Euler may add to a mode: a free flight's double eigenvalue at zero
+/// comes out of the eigenvalue solver about 1e-5 off it, which grows no faster than this.
+const SLACK: f64 = 1e-3;
 
 /// Ticks at `start + n * period`.
 #[derive(Clone, Debug)]
@@ -60,7 +63,7 @@ impl SampleClock {
 }
 
 /// The longest `step / 2^k` on which forward Euler is stable for every mode of the plant and
-/// for every extra block: `|1 + h lambda| <= 1` for each eigenvalue `lambda`.
+/// for every extra block: `|1 + h lambda| <= 1 + h SLACK` for each eigenvalue `lambda`.
 fn stable_period(plant: &Plant, blocks: &[&DMatrix<f64>]) -> f64 {
     let mut eigenvalues = Vec::new();
     for mode in ContactMode::ALL {
@@ -75,7 +78,7 @@ fn stable_period(plant: &Plant, blocks: &[&DMatrix<f64>]) -> f64 {
         .find(|&h| {
             eigenvalues.iter().all(|l| {
                 let (re, im) = (1.0 + h * l.re, h * l.im);
-                re * re + im * im <= 1.0 + 1e-12
+                (re * re + im * im).sqrt() <= 1.0 + h * SLACK
             })
         })
         .unwrap_or(step / f64::from(1u32 << MAX_HALVINGS))
