@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="drive_cycle" guid="{31281bb6-a914-e8cf-54ac-0c64aac15c40}" description="Drive cycle: a speed profile (stand, accelerate, cruise, brake, stand, repeat) from parameters or a recorded time,speed CSV resource, in closed form" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="drive_cycle" guid="{a9d12f88-d16a-b088-39bf-caca39c166b3}" description="Drive cycle: a speed profile (stand, accelerate, cruise, brake, stand, repeat) from parameters or a recorded time,speed CSV resource, in closed form" version="0.1.0" generationTool="drive_cycle 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="drive_cycle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="road_profile" guid="{406bfbd1-ca17-d5ab-d7ca-adb4c86ebfbf}" description="Road profile: the height and slope of a measured or generated distance,height CSV resource at the input distance (natural cubic spline, flat beyond the ends)" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="road_profile" guid="{1b8a6a15-a058-e6f5-ce06-e6c09821ad98}" description="Road profile: the height and slope of a measured or generated distance,height CSV resource at the input distance (natural cubic spline, flat beyond the ends)" version="0.1.0" generationTool="road_profile 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="road_profile" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">

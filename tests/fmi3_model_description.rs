@@ -111,6 +111,10 @@ fn header_and_capabilities() {
     assert_eq!(all[0].0, "fmiModelDescription");
     assert_eq!(root["fmiVersion"], "3.0");
     assert_eq!(root["instantiationToken"], token());
+    assert_eq!(
+        root["generationTool"],
+        concat!("escooter-fmu ", env!("CARGO_PKG_VERSION"))
+    );
     assert_ne!(token(), guid(), "a token of its own: the interfaces differ");
     let cs = &all
         .iter()

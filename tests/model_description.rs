@@ -120,6 +120,11 @@ fn checked_in_copy_equals_the_generated_one() {
 fn guid_is_derived_from_the_content() {
     let p = parse(&model_description());
     assert_eq!(p.root["guid"], guid());
+    // The scooter's own generator (each unit FMU names its own).
+    assert_eq!(
+        p.root["generationTool"],
+        concat!("escooter-fmu ", env!("CARGO_PKG_VERSION"))
+    );
     assert_eq!(guid(), guid());
     let g = guid();
     assert_eq!(g.len(), 38);

@@ -67,6 +67,8 @@ pub struct ModelInfo {
     pub model_identifier: &'static str,
     /// description attribute.
     pub description: &'static str,
+    /// generationTool: the generator of this model's description, with its version.
+    pub generation_tool: &'static str,
     /// canInterpolateInputs.
     pub can_interpolate_inputs: bool,
     /// DefaultExperiment start, stop and step size, as written.
@@ -119,10 +121,7 @@ pub fn render_with(
             ("guid", guid.into()),
             ("description", info.description.into()),
             ("version", env!("CARGO_PKG_VERSION").into()),
-            (
-                "generationTool",
-                concat!("escooter-fmu ", env!("CARGO_PKG_VERSION")).into(),
-            ),
+            ("generationTool", info.generation_tool.into()),
             ("variableNamingConvention", "structured".into()),
             (
                 "numberOfEventIndicators",

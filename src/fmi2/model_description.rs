@@ -18,6 +18,7 @@ pub const INFO: ModelInfo = ModelInfo {
     description: "E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front \
                   suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort \
                   and health evaluation",
+    generation_tool: concat!("escooter-fmu ", env!("CARGO_PKG_VERSION")),
     can_interpolate_inputs: true,
     default_experiment: ["0", "180", "0.01"],
 };

@@ -117,10 +117,7 @@ pub fn render(
             ("instantiationToken", token.into()),
             ("description", info.description.into()),
             ("version", env!("CARGO_PKG_VERSION").into()),
-            (
-                "generationTool",
-                concat!("escooter-fmu ", env!("CARGO_PKG_VERSION")).into(),
-            ),
+            ("generationTool", info.generation_tool.into()),
             ("variableNamingConvention", "structured".into()),
         ],
     )));

@@ -169,6 +169,8 @@ pub const INFO: ModelInfo = ModelInfo {
     model_identifier: MODEL_IDENTIFIER,
     description: "Drive cycle: a speed profile (stand, accelerate, cruise, brake, stand, repeat) \
                   from parameters or a recorded time,speed CSV resource, in closed form",
+    // The unit's own generator (its package_* binary), not the scooter's.
+    generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")),
     can_interpolate_inputs: false,
     default_experiment: ["0", "300", "0.01"],
 };

@@ -106,6 +106,8 @@ pub const INFO: ModelInfo = ModelInfo {
     model_identifier: MODEL_IDENTIFIER,
     description: "Road profile: the height and slope of a measured or generated distance,height \
                   CSV resource at the input distance (natural cubic spline, flat beyond the ends)",
+    // The unit's own generator (its package_* binary), not the scooter's.
+    generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")),
     can_interpolate_inputs: false,
     default_experiment: ["0", "300", "0.01"],
 };

@@ -189,3 +189,19 @@ fn checked_in_model_description_is_current() {
         "modelDescription/road_profile.xml is stale: run tools/build-fmu"
     );
 }
+
+/// The value of `attribute` on the root element.
+fn root_attribute(xml: &str, attribute: &str) -> String {
+    let key = format!(" {attribute}=\"");
+    let start = xml.find(&key).expect("attribute present") + key.len();
+    xml[start..start + xml[start..].find('"').unwrap()].to_string()
+}
+
+#[test]
+fn generation_tool_is_this_unit() {
+    let xml = model_description();
+    let tool = root_attribute(&xml, "generationTool");
+    assert_eq!(tool, concat!("road_profile ", env!("CARGO_PKG_VERSION")));
+    // The scooter's generator names itself; this unit's description must not borrow it.
+    assert!(!tool.contains("escooter"), "{tool}");
+}
