@@ -276,12 +276,14 @@ fn spec_names_are_all_there() {
 }
 
 #[test]
-fn readme_variable_list_is_generated_from_the_table() {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+fn variables_page_is_generated_from_the_table() {
+    let page = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md"))
+        .unwrap();
+    let table = escooter::fmi2::documentation::variables_markdown();
+    // The generated table is the page's end: no stale rows after it.
     assert!(
-        readme.contains(&escooter::fmi2::documentation::variables_markdown()),
-        "README's variable list is stale: paste `package_fmu variables-markdown`"
+        page.ends_with(&table),
+        "docs/variables.md is stale: replace its table with `package_fmu variables-markdown`"
     );
 }
 

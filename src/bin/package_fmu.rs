@@ -2,7 +2,7 @@
 //!
 //! `package_fmu model-description <out.xml>`
 //! `package_fmu pack <escooter.so> <static dir> <out.fmu>`
-//! `package_fmu variables-markdown` (the README's variable list)
+//! `package_fmu variables-markdown` (the table of docs/variables.md)
 
 use std::fs;
 use std::path::Path;

@@ -1,4 +1,4 @@
-//! The variable list for the documentation page and the README, from the variable table.
+//! The variable list for the documentation page and docs/variables.md, from the variable table.
 
 use super::variables::{Value, Variable, VARIABLES};
 
