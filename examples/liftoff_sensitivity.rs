@@ -1,5 +1,5 @@
 //! How much the comfort index of a ride moves with tyre lift-off on a given road class when
-//! the speed changes by a rounding, or the communication step changes (the README's figures):
+//! the speed changes by a rounding, or the communication step changes (docs/model.md's figures):
 //! `liftoff_sensitivity [phi0=128e-6] [liftoff 0|1=1]`.
 use escooter::model::{Inputs, Outputs, Params, Simulator};
 
