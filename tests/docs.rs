@@ -279,13 +279,32 @@ fn every_cited_docs_anchor_exists() {
     eprintln!("{cited} citations of docs/*.md#anchor, all resolved");
 }
 
-/// Targets of the Markdown links `](target)` in `text` that point into Markdown: `#anchor`
-/// (this file) or `path.md#anchor` / `path.md` relative to the file; web links are skipped.
-fn markdown_links(text: &str) -> Vec<(String, Option<String>)> {
+/// `text` without its fenced code blocks (code is no link, whatever its brackets).
+fn prose(text: &str) -> String {
+    let mut in_fence = false;
+    let mut kept = String::new();
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            in_fence = !in_fence;
+            continue;
+        }
+        if !in_fence {
+            kept.push_str(line);
+            kept.push('\n');
+        }
+    }
+    kept
+}
+
+/// Targets of the inline links and images `](target)` in the prose of `text` that point into
+/// the repository, as (path relative to the file, anchor): `#anchor` (this file), `path`,
+/// `path#anchor`; web and mail links are skipped, a `"title"` after the target dropped.
+fn relative_links(text: &str) -> Vec<(String, Option<String>)> {
+    let text = prose(text);
     let mut links = Vec::new();
     for (start, _) in text.match_indices("](") {
         let rest = &text[start + 2..];
-        let target = &rest[..rest.find([')', ' ']).unwrap_or(rest.len())];
+        let target = &rest[..rest.find([')', ' ', '\n']).unwrap_or(rest.len())];
         if target.contains("://") || target.starts_with("mailto:") {
             continue;
         }
@@ -293,73 +312,153 @@ fn markdown_links(text: &str) -> Vec<(String, Option<String>)> {
             Some((file, anchor)) => (file, Some(anchor.to_string())),
             None => (target, None),
         };
-        if file.is_empty() || file.ends_with(".md") {
-            links.push((file.to_string(), anchor));
-        }
+        links.push((file.to_string(), anchor));
     }
     links
 }
 
-/// `rel` (with `..` and `.` parts) relative to the folder of `from`, both from the root.
-fn resolve(from: &str, rel: &str) -> String {
+/// `rel` (with `..` and `.` parts) relative to the folder of `from`, both from the root; `None`
+/// when it leaves the repository.
+fn resolve(from: &str, rel: &str) -> Option<String> {
     let mut parts: Vec<&str> = from.split('/').collect();
     parts.pop();
     for part in rel.split('/') {
         match part {
             "." | "" => {}
             ".." => {
-                parts.pop();
+                parts.pop()?;
             }
             p => parts.push(p),
         }
     }
-    parts.join("/")
+    Some(parts.join("/"))
 }
 
 #[test]
-fn markdown_links_are_parsed() {
+fn relative_links_are_parsed() {
     let text = "[a](#x) [b](model.md#numerics) [c](../README.md) [d](https://e.org/f.md#g) \
-                [h](study/fig.png)";
+                ![h](study/fig.png \"title\") [i](../units/a/)\n```\nx[k](y)\n```\n";
     assert_eq!(
-        markdown_links(text),
+        relative_links(text),
         vec![
             (String::new(), Some("x".to_string())),
             ("model.md".to_string(), Some("numerics".to_string())),
             ("../README.md".to_string(), None),
+            ("study/fig.png".to_string(), None),
+            ("../units/a/".to_string(), None),
         ]
     );
-    assert_eq!(resolve("docs/architecture.md", "model.md"), "docs/model.md");
-    assert_eq!(resolve("docs/architecture.md", "../README.md"), "README.md");
-    assert_eq!(resolve("README.md", "docs/model.md"), "docs/model.md");
+    let resolved = |from, rel| resolve(from, rel).unwrap();
+    assert_eq!(resolved("docs/architecture.md", "model.md"), "docs/model.md");
+    assert_eq!(resolved("docs/architecture.md", "../README.md"), "README.md");
+    assert_eq!(resolved("README.md", "docs/model.md"), "docs/model.md");
+    assert_eq!(resolved("docs/fmi.md", "./study/a.png"), "docs/study/a.png");
+    assert_eq!(resolve("docs/fmi.md", "../../elsewhere.md"), None);
 }
 
+/// Pages linked from README.md that are written on other branches at the time of writing:
+/// their links may point nowhere only while the page is missing (see the test below).
+const PAGES_STILL_TO_COME: [&str; 3] = [
+    "docs/compatibility.md",
+    "docs/inputs.md",
+    "docs/commute-system.md",
+];
+
 #[test]
-fn markdown_links_resolve() {
+fn pages_still_to_come_are_still_missing() {
+    let files = text_files();
+    let arrived: Vec<&str> = PAGES_STILL_TO_COME
+        .iter()
+        .copied()
+        .filter(|page| files.iter().any(|(p, _)| p == page))
+        .collect();
+    assert!(
+        arrived.is_empty(),
+        "{arrived:?} exist now: remove them from PAGES_STILL_TO_COME in tests/docs.rs so that \
+         links to them are checked"
+    );
+}
+
+/// Every relative link of every Markdown file (README.md, docs/*.md, the units' READMEs)
+/// names a file or folder of the repository, and an anchor that Markdown file defines.
+#[test]
+fn relative_links_resolve() {
+    let root = root();
+    let paths: Vec<String> = repository_files()
+        .iter()
+        .filter_map(|p| p.strip_prefix(&root).ok())
+        .map(|p| p.to_string_lossy().replace('\\', "/"))
+        .collect();
     let files = text_files();
     let mut broken = Vec::new();
+    let mut checked = 0;
     for (path, text) in files.iter().filter(|(p, _)| p.ends_with(".md")) {
-        for (file, anchor) in markdown_links(text) {
-            let target = if file.is_empty() {
-                path.clone()
+        for (file, anchor) in relative_links(text) {
+            checked += 1;
+            let Some(target) = (if file.is_empty() {
+                Some(path.clone())
             } else {
                 resolve(path, &file)
-            };
-            let Some((_, target_text)) = files.iter().find(|(p, _)| *p == target) else {
-                broken.push(format!("{path}: {file}: no such file"));
+            }) else {
+                broken.push(format!("{path}: {file}: outside the repository"));
                 continue;
             };
-            if let Some(anchor) = anchor {
-                if !anchors(target_text).contains(&anchor) {
-                    broken.push(format!("{path}: {file}#{anchor}: no such anchor"));
+            let target = target.trim_end_matches('/').to_string();
+            let exists = paths
+                .iter()
+                .any(|p| *p == target || p.starts_with(&format!("{target}/")));
+            if !exists {
+                if !PAGES_STILL_TO_COME.contains(&target.as_str()) {
+                    broken.push(format!("{path}: {file}: no such file"));
                 }
+                continue;
+            }
+            let (Some(anchor), Some((_, target_text))) =
+                (anchor, files.iter().find(|(p, _)| *p == target))
+            else {
+                continue;
+            };
+            if target.ends_with(".md") && !anchors(target_text).contains(&anchor) {
+                broken.push(format!("{path}: {file}#{anchor}: no such anchor"));
             }
         }
     }
+    assert!(checked > 100, "only {checked} links found: is the parser broken?");
     assert!(
         broken.is_empty(),
-        "broken Markdown links:\n{}",
+        "broken relative links:\n{}",
         broken.join("\n")
     );
+}
+
+/// The README is the short way in: at most 200 lines, its two commands, and the sections
+/// whose details other pages own, each linking its page.
+#[test]
+fn readme_is_short_and_links_its_pages() {
+    let files = text_files();
+    let (_, readme) = files
+        .iter()
+        .find(|(p, _)| p == "README.md")
+        .expect("README.md is in the repository");
+    let lines = readme.lines().count();
+    assert!(lines <= 200, "README.md has {lines} lines (at most 200)");
+    for command in ["tools/ride", "tools/test"] {
+        assert!(readme.contains(command), "README.md does not name {command}");
+    }
+    for (heading, page) in [
+        ("## Compatibility", "docs/compatibility.md"),
+        ("## Inputs", "docs/inputs.md"),
+    ] {
+        let at = readme
+            .find(&format!("\n{heading}\n"))
+            .unwrap_or_else(|| panic!("README.md has no section {heading:?}"));
+        let section = &readme[at + 1..];
+        let section = &section[..section[1..].find("\n## ").map_or(section.len(), |e| e + 1)];
+        assert!(
+            section.contains(&format!("]({page})")),
+            "README.md's {heading:?} does not link {page}"
+        );
+    }
 }
 
 /// The name of the specification the docs were first written from, which is not in the
@@ -376,6 +475,8 @@ fn outside_references() -> Vec<String> {
         format!("{spec}.md"),
         format!("{spec} §"),
         format!("{spec} section"),
+        // The machine the project is built on.
+        ["/wo", "rk/"].concat(),
     ]
 }
 
