@@ -349,8 +349,14 @@ fn relative_links_are_parsed() {
         ]
     );
     let resolved = |from, rel| resolve(from, rel).unwrap();
-    assert_eq!(resolved("docs/architecture.md", "model.md"), "docs/model.md");
-    assert_eq!(resolved("docs/architecture.md", "../README.md"), "README.md");
+    assert_eq!(
+        resolved("docs/architecture.md", "model.md"),
+        "docs/model.md"
+    );
+    assert_eq!(
+        resolved("docs/architecture.md", "../README.md"),
+        "README.md"
+    );
     assert_eq!(resolved("README.md", "docs/model.md"), "docs/model.md");
     assert_eq!(resolved("docs/fmi.md", "./study/a.png"), "docs/study/a.png");
     assert_eq!(resolve("docs/fmi.md", "../../elsewhere.md"), None);
@@ -423,7 +429,10 @@ fn relative_links_resolve() {
             }
         }
     }
-    assert!(checked > 100, "only {checked} links found: is the parser broken?");
+    assert!(
+        checked > 100,
+        "only {checked} links found: is the parser broken?"
+    );
     assert!(
         broken.is_empty(),
         "broken relative links:\n{}",
@@ -443,7 +452,10 @@ fn readme_is_short_and_links_its_pages() {
     let lines = readme.lines().count();
     assert!(lines <= 200, "README.md has {lines} lines (at most 200)");
     for command in ["tools/ride", "tools/test"] {
-        assert!(readme.contains(command), "README.md does not name {command}");
+        assert!(
+            readme.contains(command),
+            "README.md does not name {command}"
+        );
     }
     for (heading, page) in [
         ("## Compatibility", "docs/compatibility.md"),

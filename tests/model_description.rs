@@ -277,8 +277,8 @@ fn spec_names_are_all_there() {
 
 #[test]
 fn variables_page_is_generated_from_the_table() {
-    let page = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md"))
-        .unwrap();
+    let page =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md")).unwrap();
     let table = escooter::fmi2::documentation::variables_markdown();
     // The generated table is the page's end: no stale rows after it.
     assert!(
