@@ -17,7 +17,7 @@ use fmi::EventFlags;
 
 use fmi::fmi3::instance::InstanceME as Instance3;
 
-const NX: usize = 37;
+const NX: usize = escooter::model::continuous::STATES;
 const NZ: usize = 2;
 
 fn archive(name: &str) -> PathBuf {
@@ -40,7 +40,8 @@ fn vr(name: &str) -> u32 {
 trait Me {
     fn eval(&mut self, t: f64, x: &[f64]) -> Vec<f64>;
     fn states(&mut self) -> Vec<f64>;
-    fn accept(&mut self, t: f64, x: &[f64]);
+    /// Completes a step; true if the FMU asks for an event (a tick of its sample clock).
+    fn accept(&mut self, t: f64, x: &[f64]) -> bool;
     fn indicators(&mut self) -> [f64; NZ];
     fn event(&mut self);
     fn reals(&mut self, vrs: &[u32]) -> Vec<f64>;
@@ -59,13 +60,14 @@ impl Me for Instance2 {
         self.get_continuous_states(&mut x).unwrap();
         x
     }
-    fn accept(&mut self, t: f64, x: &[f64]) {
+    fn accept(&mut self, t: f64, x: &[f64]) -> bool {
         self.set_time(t).unwrap();
         self.set_continuous_states(x).unwrap();
         let (mut enter, mut stop) = (false, false);
         self.completed_integrator_step(true, &mut enter, &mut stop)
             .unwrap();
-        assert!(!enter && !stop);
+        assert!(!stop);
+        enter
     }
     fn indicators(&mut self) -> [f64; NZ] {
         let mut z = [0.0; NZ];
@@ -76,7 +78,10 @@ impl Me for Instance2 {
         self.enter_event_mode().unwrap();
         let mut flags = EventFlags::default();
         self.new_discrete_states(&mut flags).unwrap();
-        assert!(!flags.values_of_continuous_states_changed);
+        assert!(
+            flags.next_event_time.is_some(),
+            "the sample clock's next tick"
+        );
         self.enter_continuous_time_mode().unwrap();
     }
     fn reals(&mut self, vrs: &[u32]) -> Vec<f64> {
@@ -99,13 +104,14 @@ impl Me for Instance3 {
         self.get_continuous_states(&mut x).unwrap();
         x
     }
-    fn accept(&mut self, t: f64, x: &[f64]) {
+    fn accept(&mut self, t: f64, x: &[f64]) -> bool {
         self.set_time(t).unwrap();
         self.set_continuous_states(x).unwrap();
         let (mut enter, mut stop) = (true, true);
         self.completed_integrator_step(true, &mut enter, &mut stop)
             .unwrap();
-        assert!(!enter && !stop, "both outputs set");
+        assert!(!stop, "both outputs set");
+        enter
     }
     fn indicators(&mut self) -> [f64; NZ] {
         let mut z = [0.0; NZ];
@@ -116,8 +122,7 @@ impl Me for Instance3 {
         self.enter_event_mode().unwrap();
         let mut flags = EventFlags::default();
         self.update_discrete_states(&mut flags).unwrap();
-        assert!(!flags.values_of_continuous_states_changed);
-        assert!(!flags.discrete_states_need_update && flags.next_event_time.is_none());
+        assert!(!flags.discrete_states_need_update && flags.next_event_time.is_some());
         self.enter_continuous_time_mode().unwrap();
     }
     fn reals(&mut self, vrs: &[u32]) -> Vec<f64> {
@@ -160,7 +165,8 @@ fn me3(import: &Fmi3Import) -> Instance3 {
     inst
 }
 
-/// `n` RK4 steps of `h`; the Real outputs every `every` steps, and the number of events.
+/// `n` RK4 steps of `h` (landing on the sample clock's ticks); the Real outputs every `every`
+/// steps, and the number of contact changes.
 fn ride(me: &mut dyn Me, h: f64, n: usize, every: usize) -> (Vec<Vec<f64>>, usize) {
     let vrs: Vec<u32> = VARIABLES
         .iter()
@@ -182,14 +188,14 @@ fn ride(me: &mut dyn Me, h: f64, n: usize, every: usize) -> (Vec<Vec<f64>>, usiz
         let next: Vec<f64> = (0..NX)
             .map(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
             .collect();
-        me.accept(t + h, &next);
+        let tick = me.accept(t + h, &next);
         let after = me.indicators();
-        if before
+        let contact = before
             .iter()
             .zip(&after)
-            .any(|(a, b)| (*a > 0.0) != (*b > 0.0))
-        {
-            events += 1;
+            .any(|(a, b)| (*a > 0.0) != (*b > 0.0));
+        events += usize::from(contact);
+        if contact || tick {
             me.event();
         }
         if (k + 1) % every == 0 {

@@ -176,10 +176,10 @@ fn model_exchange_states_and_event_indicators() {
         assert_eq!(a3["derivative"], vr_of(index), "{}", a2["name"]);
         derivatives += 1;
     }
-    assert_eq!(derivatives, 37);
+    assert_eq!(derivatives, escooter::model::continuous::STATES);
     assert_eq!(
         v3.iter().filter(|v| v.1.contains_key("derivative")).count(),
-        37
+        escooter::model::continuous::STATES
     );
     let (xml2, xml3) = (fmi2_description(), model_description());
     let listed2: Vec<String> = elements(&xml2)

@@ -145,16 +145,17 @@ impl Slave3 {
             .interface
     }
 
-    /// fmi3UpdateDiscreteStates, which must succeed and set every output: this model has no
-    /// time events and its states never jump.
+    /// fmi3UpdateDiscreteStates, which must succeed and set every output: the next time event
+    /// is the sample clock's next tick, and no state jumps.
     pub fn update_discrete_states(&self) {
         let (mut a, mut b, mut c, mut d, mut e, mut t) = (9u8, 9u8, 9u8, 9u8, 9u8, f64::NAN);
         let status = unsafe {
             fmi3UpdateDiscreteStates(self.c, &mut a, &mut b, &mut c, &mut d, &mut e, &mut t)
         };
         assert_eq!(status, fmi3OK, "{}", self.last_message());
-        assert_eq!((a, b, c, d, e), (0, 0, 0, 0, 0));
-        assert_eq!(t, 0.0, "nextEventTime is set even when undefined");
+        assert_eq!((a, b, c, e), (0, 0, 0, 1));
+        assert!(d <= 1, "valuesOfContinuousStatesChanged {d}");
+        assert!(t.is_finite() && t > 0.0, "nextEventTime {t}: the next tick");
     }
 
     pub fn instance(&mut self) -> &mut escooter::fmi2::instance::Instance {

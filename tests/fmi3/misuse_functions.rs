@@ -174,7 +174,7 @@ fn refused_instantiation() {
 }
 
 /// The numbers of continuous states and event indicators.
-pub const NX: usize = 37;
+pub const NX: usize = escooter::model::continuous::STATES;
 pub const NZ: usize = 2;
 
 const F64: u32 = 500; // feet.a_z
@@ -709,7 +709,9 @@ pub static FUNCTIONS: &[Function] = &[
                 fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut g, &mut t)
             };
             if status == fmi3OK {
-                assert_eq!((a, b, d, e, g, t), (0, 0, 0, 0, 0, 0.0));
+                // At the start: no update needed, no jump, the sample clock's first tick next.
+                assert_eq!((a, b, d, e, g), (0, 0, 0, 0, 1));
+                assert!(t.is_finite() && t > 0.0, "nextEventTime {t}");
             }
             Some(status)
         },
