@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{e3418aea-118f-2ce8-a3bc-7146e84b1b5d}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{11052f0a-5923-18cf-78f3-fd89b337ddcb}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -185,6 +185,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.step" valueReference="131" description="Fixed internal time step, aligned to absolute time; must divide 1 s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-5" max="0.01" start="0.002"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.sample_period" valueReference="139" description="Model Exchange: period of the sample clock (time events at which the hand-arm chain and the vehicle acceleration are updated); 0 for the longest halving of solver.step on which forward Euler is stable (0.5 ms with the defaults); longer periods cost implicit masters that restart at every event less" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="0.01" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="exposure.daily" valueReference="132" description="Riding time per day for the daily exposure (default 2 h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="7200.0"/>
@@ -520,188 +523,187 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="der(body.z)" valueReference="700" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="79"/>
+      <Real unit="m/s" derivative="80"/>
     </ScalarVariable>
     <ScalarVariable name="der(body.pitch)" valueReference="701" description="Time derivative of body.pitch" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="80"/>
+      <Real unit="rad/s" derivative="81"/>
     </ScalarVariable>
     <ScalarVariable name="der(wheel_front.z)" valueReference="702" description="Time derivative of wheel_front.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="83"/>
+      <Real unit="m/s" derivative="84"/>
     </ScalarVariable>
     <ScalarVariable name="der(body.vz)" valueReference="703" description="Time derivative of body.vz" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="81"/>
+      <Real unit="m/s2" derivative="82"/>
     </ScalarVariable>
     <ScalarVariable name="der(body.pitch_rate)" valueReference="704" description="Time derivative of body.pitch_rate" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="82"/>
+      <Real unit="rad/s2" derivative="83"/>
     </ScalarVariable>
     <ScalarVariable name="der(wheel_front.vz)" valueReference="705" description="Time derivative of wheel_front.vz" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="84"/>
+      <Real unit="m/s2" derivative="85"/>
     </ScalarVariable>
     <ScalarVariable name="der(filter.wk_heave[1])" valueReference="706" description="Time derivative of filter.wk_heave[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s3" derivative="109"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[2])" valueReference="707" description="Time derivative of filter.wk_heave[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[3])" valueReference="708" description="Time derivative of filter.wk_heave[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[2])" valueReference="707" description="Time derivative of filter.wk_heave[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="111"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[4])" valueReference="709" description="Time derivative of filter.wk_heave[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[3])" valueReference="708" description="Time derivative of filter.wk_heave[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="112"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[5])" valueReference="710" description="Time derivative of filter.wk_heave[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[4])" valueReference="709" description="Time derivative of filter.wk_heave[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="113"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[6])" valueReference="711" description="Time derivative of filter.wk_heave[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[5])" valueReference="710" description="Time derivative of filter.wk_heave[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="114"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[7])" valueReference="712" description="Time derivative of filter.wk_heave[7]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[6])" valueReference="711" description="Time derivative of filter.wk_heave[6]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="115"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[8])" valueReference="713" description="Time derivative of filter.wk_heave[8]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[7])" valueReference="712" description="Time derivative of filter.wk_heave[7]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="116"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[1])" valueReference="714" description="Time derivative of filter.wk_pitch[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s3" derivative="117"/>
+    <ScalarVariable name="der(filter.wk_heave[8])" valueReference="713" description="Time derivative of filter.wk_heave[8]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="117"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[2])" valueReference="715" description="Time derivative of filter.wk_pitch[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[1])" valueReference="714" description="Time derivative of filter.wk_pitch[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="118"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[3])" valueReference="716" description="Time derivative of filter.wk_pitch[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[2])" valueReference="715" description="Time derivative of filter.wk_pitch[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="119"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[4])" valueReference="717" description="Time derivative of filter.wk_pitch[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[3])" valueReference="716" description="Time derivative of filter.wk_pitch[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="120"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[5])" valueReference="718" description="Time derivative of filter.wk_pitch[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[4])" valueReference="717" description="Time derivative of filter.wk_pitch[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="121"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[6])" valueReference="719" description="Time derivative of filter.wk_pitch[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[5])" valueReference="718" description="Time derivative of filter.wk_pitch[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="122"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[7])" valueReference="720" description="Time derivative of filter.wk_pitch[7]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[6])" valueReference="719" description="Time derivative of filter.wk_pitch[6]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="123"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[8])" valueReference="721" description="Time derivative of filter.wk_pitch[8]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[7])" valueReference="720" description="Time derivative of filter.wk_pitch[7]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="124"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[1])" valueReference="722" description="Time derivative of filter.wd_pitch[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[8])" valueReference="721" description="Time derivative of filter.wk_pitch[8]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="125"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[2])" valueReference="723" description="Time derivative of filter.wd_pitch[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[1])" valueReference="722" description="Time derivative of filter.wd_pitch[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="126"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[3])" valueReference="724" description="Time derivative of filter.wd_pitch[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[2])" valueReference="723" description="Time derivative of filter.wd_pitch[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="127"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[4])" valueReference="725" description="Time derivative of filter.wd_pitch[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[3])" valueReference="724" description="Time derivative of filter.wd_pitch[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="128"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[5])" valueReference="726" description="Time derivative of filter.wd_pitch[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[4])" valueReference="725" description="Time derivative of filter.wd_pitch[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="129"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[6])" valueReference="727" description="Time derivative of filter.wd_pitch[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[5])" valueReference="726" description="Time derivative of filter.wd_pitch[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="130"/>
     </ScalarVariable>
-    <ScalarVariable name="der(feet.awz_int2)" valueReference="728" description="Time derivative of feet.awz_int2" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m2/s4" derivative="131"/>
+    <ScalarVariable name="der(filter.wd_pitch[6])" valueReference="727" description="Time derivative of filter.wd_pitch[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="131"/>
     </ScalarVariable>
-    <ScalarVariable name="der(feet.awx_int2)" valueReference="729" description="Time derivative of feet.awx_int2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(feet.awz_int2)" valueReference="728" description="Time derivative of feet.awz_int2" causality="local" variability="continuous" initial="calculated">
       <Real unit="m2/s4" derivative="132"/>
     </ScalarVariable>
-    <ScalarVariable name="der(seat.awz_int2)" valueReference="730" description="Time derivative of seat.awz_int2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(feet.awx_int2)" valueReference="729" description="Time derivative of feet.awx_int2" causality="local" variability="continuous" initial="calculated">
       <Real unit="m2/s4" derivative="133"/>
     </ScalarVariable>
-    <ScalarVariable name="der(seat.awx_int2)" valueReference="731" description="Time derivative of seat.awx_int2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(seat.awz_int2)" valueReference="730" description="Time derivative of seat.awz_int2" causality="local" variability="continuous" initial="calculated">
       <Real unit="m2/s4" derivative="134"/>
     </ScalarVariable>
-    <ScalarVariable name="der(feet.awz_int4)" valueReference="732" description="Time derivative of feet.awz_int4" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m4/s8" derivative="135"/>
+    <ScalarVariable name="der(seat.awx_int2)" valueReference="731" description="Time derivative of seat.awx_int2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="135"/>
     </ScalarVariable>
-    <ScalarVariable name="der(feet.awx_int4)" valueReference="733" description="Time derivative of feet.awx_int4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(feet.awz_int4)" valueReference="732" description="Time derivative of feet.awz_int4" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s8" derivative="136"/>
     </ScalarVariable>
-    <ScalarVariable name="der(seat.awz_int4)" valueReference="734" description="Time derivative of seat.awz_int4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(feet.awx_int4)" valueReference="733" description="Time derivative of feet.awx_int4" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s8" derivative="137"/>
     </ScalarVariable>
-    <ScalarVariable name="der(seat.awx_int4)" valueReference="735" description="Time derivative of seat.awx_int4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(seat.awz_int4)" valueReference="734" description="Time derivative of seat.awz_int4" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s8" derivative="138"/>
     </ScalarVariable>
+    <ScalarVariable name="der(seat.awx_int4)" valueReference="735" description="Time derivative of seat.awx_int4" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m4/s8" derivative="139"/>
+    </ScalarVariable>
     <ScalarVariable name="der(distance)" valueReference="736" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="91"/>
+      <Real unit="m/s" derivative="92"/>
     </ScalarVariable>
     <ScalarVariable name="der(filter.wd_accel[1])" valueReference="737" description="Time derivative of filter.wd_accel[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s3" derivative="139"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_accel[2])" valueReference="738" description="Time derivative of filter.wd_accel[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="140"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_accel[3])" valueReference="739" description="Time derivative of filter.wd_accel[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_accel[2])" valueReference="738" description="Time derivative of filter.wd_accel[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="141"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_accel[4])" valueReference="740" description="Time derivative of filter.wd_accel[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_accel[3])" valueReference="739" description="Time derivative of filter.wd_accel[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="142"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_accel[5])" valueReference="741" description="Time derivative of filter.wd_accel[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_accel[4])" valueReference="740" description="Time derivative of filter.wd_accel[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="143"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_accel[6])" valueReference="742" description="Time derivative of filter.wd_accel[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_accel[5])" valueReference="741" description="Time derivative of filter.wd_accel[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="144"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(filter.wd_accel[6])" valueReference="742" description="Time derivative of filter.wd_accel[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="145"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="46" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="47" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="48" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="49" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="50" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="51" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="52" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="53" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="54" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="55" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="56" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="57" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="58" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="59" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="60" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="61" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="62" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="63" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="64" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="65" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="66" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="67" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="68" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="69" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="70" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="71" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="72" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="73" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="74" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="75" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="76" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="77" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="78" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
-      <Unknown index="79" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="80" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="81" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="82" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="83" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="84" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="85" dependencies="1 2 79 80 83 81 82 84 91"/>
-      <Unknown index="86" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="87" dependencies="1 2 79 80 83 81 82 84 91"/>
-      <Unknown index="88" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="89" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="90" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="91" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="92" dependencies="1 79 80 83 81 82 84 91"/>
-      <Unknown index="93" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="94" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="46" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="47" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="48" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="49" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="50" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="51" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="52" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="53" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="54" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="55" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="56" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="57" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="58" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="59" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="60" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="61" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="62" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="63" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="64" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="65" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="66" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="67" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="68" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="69" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="70" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="71" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="72" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="73" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="74" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="75" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="76" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="77" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="78" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="79" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145"/>
+      <Unknown index="80" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="81" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="82" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="83" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="84" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="85" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="86" dependencies="1 2 80 81 84 82 83 85 92"/>
+      <Unknown index="87" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="88" dependencies="1 2 80 81 84 82 83 85 92"/>
+      <Unknown index="89" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="90" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="91" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="92" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="93" dependencies="1 80 81 84 82 83 85 92"/>
+      <Unknown index="94" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="95" dependencies="80 81 84 82 83 85 92"/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
@@ -715,9 +717,9 @@
       <Unknown index="106" dependencies=""/>
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="147"/>
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
@@ -760,9 +762,9 @@
       <Unknown index="187"/>
       <Unknown index="188"/>
       <Unknown index="189"/>
+      <Unknown index="190"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
@@ -864,7 +866,7 @@
       <Unknown index="142"/>
       <Unknown index="143"/>
       <Unknown index="144"/>
-      <Unknown index="147"/>
+      <Unknown index="145"/>
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
@@ -907,6 +909,7 @@
       <Unknown index="187"/>
       <Unknown index="188"/>
       <Unknown index="189"/>
+      <Unknown index="190"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -347,6 +347,7 @@ pub static VARIABLES: &[Variable] = &[
         description: "Caution zone scaling with exposure: 1 = eq. B.1 (T^-1/2), 2 = eq. B.2 (T^-1/4)",
     },
     param_real!(limits::STEP, 131, Some("s"), NONE, step, "Fixed internal time step, aligned to absolute time; must divide 1 s"),
+    param_real!(limits::SAMPLE_PERIOD, 139, Some("s"), NONE, sample_period, "Model Exchange: period of the sample clock (time events at which the hand-arm chain and the vehicle acceleration are updated); 0 for the longest halving of solver.step on which forward Euler is stable (0.5 ms with the defaults); longer periods cost implicit masters that restart at every event less"),
     param_real!(limits::EXPOSURE_DAILY, 132, Some("s"), NONE, exposure.daily, "Riding time per day for the daily exposure (default 2 h)"),
     param_real!(limits::WBV_A8_ACTION, 133, MS2, NONE, exposure.wbv_a8_action, "Whole-body exposure action value A(8) (Directive 2002/44/EC)"),
     param_real!(limits::WBV_A8_LIMIT, 134, MS2, NONE, exposure.wbv_a8_limit, "Whole-body exposure limit value A(8) (Directive 2002/44/EC)"),

@@ -175,6 +175,9 @@ pub const HEALTH_UPPER_8H: Limit = limit("health.upper_8h", Range::Positive);
 pub const HEALTH_EQUATION: Limit = limit("health.equation", Range::Between(1.0, 2.0));
 /// Internal step [s] (it must also divide 1 s: checked by `Params::validate`).
 pub const STEP: Limit = limit("solver.step", Range::Between(1e-5, 0.01));
+/// Period of Model Exchange's sample clock [s] (0: automatic; else a halving of the internal
+/// step: checked by `Params::validate`).
+pub const SAMPLE_PERIOD: Limit = limit("solver.sample_period", Range::Between(0.0, 0.01));
 /// Daily riding time [s].
 pub const EXPOSURE_DAILY: Limit = limit("exposure.daily", Range::NonNegative);
 /// Whole-body A(8) action value [m/s2].

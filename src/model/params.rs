@@ -66,6 +66,10 @@ pub struct Params {
     pub exposure: ExposureParams,
     /// Fixed internal time step [s], aligned to absolute time (default 2 ms).
     pub step: f64,
+    /// Period of Model Exchange's sample clock [s] (`docs/model.md#model-exchange`): 0 (the
+    /// default) for the longest halving of `step` on which forward Euler is stable, else
+    /// `step / 2^k` for `k` in 0..=10.
+    pub sample_period: f64,
 }
 
 impl Default for Params {
@@ -94,6 +98,7 @@ impl Default for Params {
             health_exposure: 0.0,
             exposure: ExposureParams::default(),
             step: 2e-3,
+            sample_period: 0.0,
         }
     }
 }
@@ -191,9 +196,20 @@ impl Params {
                 self.step
             ));
         }
+        if self.sample_period != 0.0 && halvings(self.step, self.sample_period).is_none() {
+            return Err(format!(
+                "solver.sample_period = {:.3e} s must be 0 or solver.step / 2^k (k = 0..10)",
+                self.sample_period
+            ));
+        }
         self.road.validate()?;
         self.health.validate()?;
         self.exposure.validate()?;
         Ok(())
     }
+}
+
+/// The `k` in `period = step / 2^k`, if there is one up to 10.
+pub fn halvings(step: f64, period: f64) -> Option<u32> {
+    (0..=10).find(|&k| (step / f64::from(1u32 << k) - period).abs() <= 1e-9 * period)
 }

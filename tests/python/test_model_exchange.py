@@ -20,11 +20,18 @@ def cs_ride(fmu: Path, stop: float, step: float, start: dict, output: list, **kw
                         start_values=start, output=output, **kw)
 
 
+# fmpy restarts CVODE at every time event: a sample clock of the internal step (2 ms) costs
+# it a quarter of the default 0.5 ms clock's restarts (docs/fmi.md).
+CLOCK = {"solver.sample_period": 2e-3}
+
+
 def me_ride(fmu: Path, stop: float, step: float, start: dict, output: list,
             solver: str = "CVode", **kw) -> np.ndarray:
+    clock = CLOCK if solver == "CVode" else {}
     return simulate_fmu(fmu, fmi_type="ModelExchange", solver=solver, stop_time=stop,
                         output_interval=step, step_size=step, relative_tolerance=1e-8,
-                        start_values=start, output=output, record_events=False, **kw)
+                        start_values={**clock, **start}, output=output, record_events=False,
+                        **kw)
 
 
 def test_both_interfaces_are_declared(fmu):

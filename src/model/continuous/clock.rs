@@ -34,9 +34,13 @@ impl SampleClock {
     /// The clock of a ride starting at `start`, its period chosen for the plant's systems
     /// together with the extra continuous `blocks` (each a system matrix of its own).
     pub fn new(plant: &Plant, blocks: &[&DMatrix<f64>], start: f64) -> Self {
+        let period = match plant.params.sample_period {
+            p if p > 0.0 => p,
+            _ => stable_period(plant, blocks),
+        };
         SampleClock {
             start,
-            period: stable_period(plant, blocks),
+            period,
             ticks: 0,
         }
     }
@@ -94,6 +98,16 @@ mod tests {
         let clock = SampleClock::new(&Plant::new(&Params::default()), &[], 0.0);
         assert_eq!(clock.period(), 5e-4);
         assert_eq!(clock.next(), 5e-4);
+    }
+
+    #[test]
+    fn a_chosen_period_is_kept() {
+        let params = Params {
+            sample_period: 2e-3,
+            ..Params::default()
+        };
+        let clock = SampleClock::new(&Plant::new(&params), &[], 0.0);
+        assert_eq!(clock.period(), 2e-3);
     }
 
     #[test]
