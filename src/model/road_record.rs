@@ -23,8 +23,10 @@ pub struct RoadRecord {
 }
 
 impl RoadRecord {
-    /// A record whose first (and so far only) height is `height` at distance `start`; before
-    /// that point the rear wheel sees this first height.
+    /// A record of a ride starting at distance `start` on `height`: the road behind the start
+    /// is level at `height` and stays so, so whatever the front wheel meets from `start` on
+    /// (even a change recorded at `start` itself, standing still before the first step)
+    /// reaches the rear wheel one wheelbase later.
     pub fn new(start: f64, height: f64) -> Self {
         let mut pieces = VecDeque::with_capacity(64);
         pieces.push_back(Piece {
@@ -42,9 +44,12 @@ impl RoadRecord {
             height,
             slope,
         };
+        // The first piece is under the rear wheel (at the start: the level road behind it):
+        // never replaced.
+        let replaceable = self.pieces.len() > 1;
         match self.pieces.back_mut() {
             // Standing still, the road under the wheel changes in place: keep the latest.
-            Some(last) if last.start >= start => *last = piece,
+            Some(last) if replaceable && last.start >= start => *last = piece,
             Some(last)
                 if last.slope == slope && last.height + slope * (start - last.start) == height => {}
             _ => self.pieces.push_back(piece),
@@ -143,8 +148,26 @@ mod tests {
     #[test]
     fn standing_still_keeps_the_latest_height() {
         let mut r = RoadRecord::new(0.0, 0.0);
-        r.record(0.0, 0.4, 0.0);
+        r.record(0.5, 0.1, 0.0);
+        r.record(0.5, 0.4, 0.0);
+        assert_eq!(r.len(), 2);
+        assert_eq!(r.lookup(0.5), (0.4, 0.0));
+    }
+
+    #[test]
+    fn the_road_behind_the_start_stays_level_at_the_first_height() {
+        let mut r = RoadRecord::new(0.0, 0.1);
+        // The same road again adds nothing.
+        r.record(0.0, 0.1, 0.0);
         assert_eq!(r.len(), 1);
-        assert_eq!(r.lookup(0.0), (0.4, 0.0));
+        // A change at the start itself, twice (standing still): behind it the first height.
+        r.record(0.0, 0.3, 0.0);
+        r.record(0.0, 0.2, 0.5);
+        assert_eq!(r.len(), 2);
+        assert_eq!(r.lookup(-1e-9), (0.1, 0.0));
+        assert_eq!(r.lookup(0.0), (0.2, 0.5));
+        assert!(r.has_knot_within(-1.0, 1.0));
+        r.forget_before(0.0);
+        assert_eq!(r.lookup(1.0), (0.7, 0.5));
     }
 }
