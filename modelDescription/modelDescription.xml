@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{326174bd-8c4d-d525-bc12-d6d7a91d45eb}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{7467fae7-e5b5-f474-793c-30e32a1b2901}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -82,103 +82,106 @@
   <DefaultExperiment startTime="0" stopTime="180" stepSize="0.01"/>
   <ModelVariables>
     <ScalarVariable name="road_height" valueReference="1" description="External road elevation under the front wheel, added to the built-in road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="speed" valueReference="2" description="Forward speed" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" min="0" start="5.555555555555555"/>
+      <Real unit="m/s" displayUnit="km/h" min="0" max="40.0" start="5.555555555555555"/>
     </ScalarVariable>
     <ScalarVariable name="frame.mass" valueReference="100" description="Scooter frame mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="10.741"/>
+      <Real unit="kg" min="0.1" max="500.0" start="10.741"/>
     </ScalarVariable>
     <ScalarVariable name="rider.mass" valueReference="101" description="Standing rider mass (rigid with the frame)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="71.0"/>
+      <Real unit="kg" min="0.1" max="500.0" start="71.0"/>
     </ScalarVariable>
     <ScalarVariable name="tire.mass" valueReference="102" description="Mass of each wheel (point mass)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="1.0"/>
+      <Real unit="kg" min="0.01" max="50.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="geometry.wheelbase" valueReference="103" description="Distance between the wheel centres" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="1.083"/>
+      <Real unit="m" min="0.2" max="5.0" start="1.083"/>
     </ScalarVariable>
     <ScalarVariable name="body.x_cg" valueReference="104" description="Longitudinal position of the main body&apos;s centre of gravity (x forward, origin midway between the wheels)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0198"/>
+      <Real unit="m" min="-2.5" max="2.5" start="0.0198"/>
     </ScalarVariable>
     <ScalarVariable name="body.z_cg" valueReference="105" description="Height of the main body&apos;s centre of gravity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.6726"/>
+      <Real unit="m" min="-1.0" max="3.0" start="0.6726"/>
     </ScalarVariable>
     <ScalarVariable name="body.I_pitch" valueReference="106" description="Pitch inertia of frame + rider about their common centre of gravity (project estimate)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="17.2"/>
+      <Real unit="kg.m2" min="0.001" max="10000.0" start="17.2"/>
     </ScalarVariable>
     <ScalarVariable name="fork.alpha0" valueReference="107" description="Steering column angle from vertical (project estimate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1.5" max="1.5" start="0.2617993877991494"/>
     </ScalarVariable>
     <ScalarVariable name="tire.k" valueReference="108" description="Tyre-road contact stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="130000.0"/>
+      <Real unit="N/m" min="10.0" max="100000000.0" start="130000.0"/>
     </ScalarVariable>
     <ScalarVariable name="tire.d" valueReference="109" description="Tyre-road contact damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="100.0"/>
+      <Real unit="N.s/m" min="0" max="100000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="tire.radius" valueReference="140" description="Tyre outer radius: wheel centre height above the road, arm of braking and accelerating forces (pneumatic tyre of the paper, 25 cm diameter)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0.125"/>
+      <Real unit="m" min="0.01" max="1.0" start="0.125"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.a_max" valueReference="141" description="Bound of the vehicle acceleration the rider feels: a faster change of speed is felt at this bound, the rest taken as an unfelt jump (logged as a warning)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.1" max="100.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="tire.liftoff" valueReference="110" description="Tyres may leave the road (force max(0, F_c)); false = the paper&apos;s linear model" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.k" valueReference="111" description="Front suspension stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="240000.0"/>
+      <Real unit="N/m" min="1.0" max="100000000.0" start="240000.0"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.zeta" valueReference="112" description="Front suspension damping ratio (paper eq. 11)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.25"/>
+      <Real unit="1" min="0" max="10.0" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="feet.x" valueReference="113" description="Feet point, longitudinal position (deck top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="feet.z" valueReference="114" description="Feet point, height (deck top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.025"/>
+      <Real unit="m" min="-5.0" max="5.0" start="0.025"/>
     </ScalarVariable>
     <ScalarVariable name="seat.x" valueReference="115" description="Seat point, longitudinal position" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-0.25"/>
+      <Real unit="m" min="-5.0" max="5.0" start="-0.25"/>
     </ScalarVariable>
     <ScalarVariable name="seat.z" valueReference="116" description="Seat point, height" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.6"/>
+      <Real unit="m" min="-5.0" max="5.0" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="hands.x" valueReference="117" description="Handlebar point, longitudinal position" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.45"/>
+      <Real unit="m" min="-5.0" max="5.0" start="0.45"/>
     </ScalarVariable>
     <ScalarVariable name="hands.z" valueReference="118" description="Handlebar point, height" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.194"/>
+      <Real unit="m" min="-5.0" max="5.0" start="1.194"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="119" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="9.81"/>
+      <Real unit="m/s2" min="0" max="50.0" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="road.phi0" valueReference="120" description="ISO 8608 road PSD Phi(Omega0) at Omega0 = 1 rad/m (AB 2e-6, BC 8e-6, CD 32e-6, DE 128e-6, EF 512e-6); 0 = flat built-in road" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" min="0" start="2e-6"/>
+      <Real unit="m3" min="0" max="0.1" start="2e-6"/>
     </ScalarVariable>
     <ScalarVariable name="road.seed" valueReference="121" description="Seed of the road phases (ChaCha20): the same seed gives the same road everywhere" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" start="1"/>
+      <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="road.amplitude" valueReference="122" description="Amplitude convention: 1 = iso A_i = sqrt(2 Phi dOmega); 2 = paper eq. 18 A_i = sqrt(Phi dOmega/pi)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="road.length" valueReference="123" description="Road period: harmonics on the grid dOmega = 2 pi/length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="1000.0"/>
+      <Real unit="m" min="0.01" max="1000000000.0" start="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="road.omega_min" valueReference="124" description="Lowest angular spatial frequency of the road" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/m" min="0" start="0.06283185307179587"/>
+      <Real unit="rad/m" min="1e-6" max="1000.0" start="0.06283185307179587"/>
     </ScalarVariable>
     <ScalarVariable name="road.omega_max" valueReference="125" description="Highest angular spatial frequency of the road" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/m" min="0" start="18.84955592153876"/>
+      <Real unit="rad/m" min="1e-6" max="1000.0" start="18.84955592153876"/>
     </ScalarVariable>
     <ScalarVariable name="road.waviness" valueReference="126" description="ISO 8608 waviness w in Phi = phi0 (Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="2.0"/>
+      <Real unit="1" min="0" max="10.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="health.exposure" valueReference="127" description="Exposure duration for the health zone; 0 = the elapsed ride time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0.0"/>
+      <Real unit="s" min="0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="health.lower_8h" valueReference="128" description="Lower bound of the ISO 2631-1 Annex B caution zone for 8 h" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0.45"/>
+      <Real unit="m/s2" min="0.001" max="100.0" start="0.45"/>
     </ScalarVariable>
     <ScalarVariable name="health.upper_8h" valueReference="129" description="Upper bound of the ISO 2631-1 Annex B caution zone for 8 h" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0.9"/>
+      <Real unit="m/s2" min="0.001" max="100.0" start="0.9"/>
     </ScalarVariable>
     <ScalarVariable name="health.equation" valueReference="130" description="Caution zone scaling with exposure: 1 = eq. B.1 (T^-1/2), 2 = eq. B.2 (T^-1/4)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
@@ -187,25 +190,25 @@
       <Real unit="s" min="1e-5" max="0.01" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="exposure.daily" valueReference="132" description="Riding time per day for the daily exposure (default 2 h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="7200.0"/>
+      <Real unit="s" min="0" max="86400.0" start="7200.0"/>
     </ScalarVariable>
     <ScalarVariable name="exposure.wbv_a8_action" valueReference="133" description="Whole-body exposure action value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="0.5"/>
+      <Real unit="m/s2" min="0.001" max="1000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="exposure.wbv_a8_limit" valueReference="134" description="Whole-body exposure limit value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="1.15"/>
+      <Real unit="m/s2" min="0.001" max="1000.0" start="1.15"/>
     </ScalarVariable>
     <ScalarVariable name="exposure.wbv_vdv_action" valueReference="135" description="Whole-body exposure action value VDV (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s1.75" min="0" start="9.1"/>
+      <Real unit="m/s1.75" min="0.001" max="1000.0" start="9.1"/>
     </ScalarVariable>
     <ScalarVariable name="exposure.wbv_vdv_limit" valueReference="136" description="Whole-body exposure limit value VDV (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s1.75" min="0" start="21.0"/>
+      <Real unit="m/s1.75" min="0.001" max="1000.0" start="21.0"/>
     </ScalarVariable>
     <ScalarVariable name="exposure.hav_action" valueReference="137" description="Hand-arm exposure action value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="2.5"/>
+      <Real unit="m/s2" min="0.001" max="1000.0" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="exposure.hav_limit" valueReference="138" description="Hand-arm exposure limit value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="5.0"/>
+      <Real unit="m/s2" min="0.001" max="1000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.d" valueReference="300" description="Front suspension damping 2 zeta sqrt(k M/2) (paper eq. 11)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.s/m"/>
@@ -502,170 +505,169 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="der(body.z)" valueReference="700" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="79"/>
+      <Real unit="m/s" derivative="80"/>
     </ScalarVariable>
     <ScalarVariable name="der(body.pitch)" valueReference="701" description="Time derivative of body.pitch" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="80"/>
+      <Real unit="rad/s" derivative="81"/>
     </ScalarVariable>
     <ScalarVariable name="der(wheel_front.z)" valueReference="702" description="Time derivative of wheel_front.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="83"/>
+      <Real unit="m/s" derivative="84"/>
     </ScalarVariable>
     <ScalarVariable name="der(body.vz)" valueReference="703" description="Time derivative of body.vz" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="81"/>
+      <Real unit="m/s2" derivative="82"/>
     </ScalarVariable>
     <ScalarVariable name="der(body.pitch_rate)" valueReference="704" description="Time derivative of body.pitch_rate" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="82"/>
+      <Real unit="rad/s2" derivative="83"/>
     </ScalarVariable>
     <ScalarVariable name="der(wheel_front.vz)" valueReference="705" description="Time derivative of wheel_front.vz" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="84"/>
+      <Real unit="m/s2" derivative="85"/>
     </ScalarVariable>
     <ScalarVariable name="der(filter.wk_heave[1])" valueReference="706" description="Time derivative of filter.wk_heave[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s3" derivative="109"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[2])" valueReference="707" description="Time derivative of filter.wk_heave[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[3])" valueReference="708" description="Time derivative of filter.wk_heave[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[2])" valueReference="707" description="Time derivative of filter.wk_heave[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="111"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[4])" valueReference="709" description="Time derivative of filter.wk_heave[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[3])" valueReference="708" description="Time derivative of filter.wk_heave[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="112"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[5])" valueReference="710" description="Time derivative of filter.wk_heave[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[4])" valueReference="709" description="Time derivative of filter.wk_heave[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="113"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[6])" valueReference="711" description="Time derivative of filter.wk_heave[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[5])" valueReference="710" description="Time derivative of filter.wk_heave[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="114"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[7])" valueReference="712" description="Time derivative of filter.wk_heave[7]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[6])" valueReference="711" description="Time derivative of filter.wk_heave[6]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="115"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_heave[8])" valueReference="713" description="Time derivative of filter.wk_heave[8]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_heave[7])" valueReference="712" description="Time derivative of filter.wk_heave[7]" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s3" derivative="116"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[1])" valueReference="714" description="Time derivative of filter.wk_pitch[1]" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s3" derivative="117"/>
+    <ScalarVariable name="der(filter.wk_heave[8])" valueReference="713" description="Time derivative of filter.wk_heave[8]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s3" derivative="117"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[2])" valueReference="715" description="Time derivative of filter.wk_pitch[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[1])" valueReference="714" description="Time derivative of filter.wk_pitch[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="118"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[3])" valueReference="716" description="Time derivative of filter.wk_pitch[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[2])" valueReference="715" description="Time derivative of filter.wk_pitch[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="119"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[4])" valueReference="717" description="Time derivative of filter.wk_pitch[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[3])" valueReference="716" description="Time derivative of filter.wk_pitch[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="120"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[5])" valueReference="718" description="Time derivative of filter.wk_pitch[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[4])" valueReference="717" description="Time derivative of filter.wk_pitch[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="121"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[6])" valueReference="719" description="Time derivative of filter.wk_pitch[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[5])" valueReference="718" description="Time derivative of filter.wk_pitch[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="122"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[7])" valueReference="720" description="Time derivative of filter.wk_pitch[7]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[6])" valueReference="719" description="Time derivative of filter.wk_pitch[6]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="123"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wk_pitch[8])" valueReference="721" description="Time derivative of filter.wk_pitch[8]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[7])" valueReference="720" description="Time derivative of filter.wk_pitch[7]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="124"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[1])" valueReference="722" description="Time derivative of filter.wd_pitch[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wk_pitch[8])" valueReference="721" description="Time derivative of filter.wk_pitch[8]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="125"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[2])" valueReference="723" description="Time derivative of filter.wd_pitch[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[1])" valueReference="722" description="Time derivative of filter.wd_pitch[1]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="126"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[3])" valueReference="724" description="Time derivative of filter.wd_pitch[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[2])" valueReference="723" description="Time derivative of filter.wd_pitch[2]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="127"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[4])" valueReference="725" description="Time derivative of filter.wd_pitch[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[3])" valueReference="724" description="Time derivative of filter.wd_pitch[3]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="128"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[5])" valueReference="726" description="Time derivative of filter.wd_pitch[5]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[4])" valueReference="725" description="Time derivative of filter.wd_pitch[4]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="129"/>
     </ScalarVariable>
-    <ScalarVariable name="der(filter.wd_pitch[6])" valueReference="727" description="Time derivative of filter.wd_pitch[6]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(filter.wd_pitch[5])" valueReference="726" description="Time derivative of filter.wd_pitch[5]" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s3" derivative="130"/>
     </ScalarVariable>
-    <ScalarVariable name="der(feet.awz_int2)" valueReference="728" description="Time derivative of feet.awz_int2" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m2/s4" derivative="131"/>
+    <ScalarVariable name="der(filter.wd_pitch[6])" valueReference="727" description="Time derivative of filter.wd_pitch[6]" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s3" derivative="131"/>
     </ScalarVariable>
-    <ScalarVariable name="der(feet.awx_int2)" valueReference="729" description="Time derivative of feet.awx_int2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(feet.awz_int2)" valueReference="728" description="Time derivative of feet.awz_int2" causality="local" variability="continuous" initial="calculated">
       <Real unit="m2/s4" derivative="132"/>
     </ScalarVariable>
-    <ScalarVariable name="der(seat.awz_int2)" valueReference="730" description="Time derivative of seat.awz_int2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(feet.awx_int2)" valueReference="729" description="Time derivative of feet.awx_int2" causality="local" variability="continuous" initial="calculated">
       <Real unit="m2/s4" derivative="133"/>
     </ScalarVariable>
-    <ScalarVariable name="der(seat.awx_int2)" valueReference="731" description="Time derivative of seat.awx_int2" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(seat.awz_int2)" valueReference="730" description="Time derivative of seat.awz_int2" causality="local" variability="continuous" initial="calculated">
       <Real unit="m2/s4" derivative="134"/>
     </ScalarVariable>
-    <ScalarVariable name="der(feet.awz_int4)" valueReference="732" description="Time derivative of feet.awz_int4" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m4/s8" derivative="135"/>
+    <ScalarVariable name="der(seat.awx_int2)" valueReference="731" description="Time derivative of seat.awx_int2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m2/s4" derivative="135"/>
     </ScalarVariable>
-    <ScalarVariable name="der(feet.awx_int4)" valueReference="733" description="Time derivative of feet.awx_int4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(feet.awz_int4)" valueReference="732" description="Time derivative of feet.awz_int4" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s8" derivative="136"/>
     </ScalarVariable>
-    <ScalarVariable name="der(seat.awz_int4)" valueReference="734" description="Time derivative of seat.awz_int4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(feet.awx_int4)" valueReference="733" description="Time derivative of feet.awx_int4" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s8" derivative="137"/>
     </ScalarVariable>
-    <ScalarVariable name="der(seat.awx_int4)" valueReference="735" description="Time derivative of seat.awx_int4" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(seat.awz_int4)" valueReference="734" description="Time derivative of seat.awz_int4" causality="local" variability="continuous" initial="calculated">
       <Real unit="m4/s8" derivative="138"/>
     </ScalarVariable>
+    <ScalarVariable name="der(seat.awx_int4)" valueReference="735" description="Time derivative of seat.awx_int4" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m4/s8" derivative="139"/>
+    </ScalarVariable>
     <ScalarVariable name="der(distance)" valueReference="736" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="91"/>
+      <Real unit="m/s" derivative="92"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="46" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="47" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="48" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="49" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="50" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="51" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="52" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="53" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="54" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="55" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="56" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="57" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="58" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="59" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="60" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="61" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="62" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="63" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="64" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="65" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="66" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="67" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="68" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="69" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="70" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="71" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="72" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="73" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="74" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="75" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="76" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="77" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="78" dependencies="109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138"/>
-      <Unknown index="79" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="80" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="81" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="82" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="83" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="84" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="85" dependencies="1 2 79 80 83 81 82 84 91"/>
-      <Unknown index="86" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="87" dependencies="1 2 79 80 83 81 82 84 91"/>
-      <Unknown index="88" dependencies="2 79 80 83 81 82 84 91"/>
-      <Unknown index="89" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="90" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="91" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="92" dependencies="1 79 80 83 81 82 84 91"/>
-      <Unknown index="93" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="94" dependencies="79 80 83 81 82 84 91"/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="46" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="47" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="48" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="49" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="50" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="51" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="52" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="53" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="54" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="55" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="56" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="57" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="58" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="59" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="60" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="61" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="62" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="63" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="64" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="65" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="66" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="67" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="68" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="69" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="70" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="71" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="72" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="73" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="74" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="75" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="76" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="77" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="78" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="79" dependencies="110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139"/>
+      <Unknown index="80" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="81" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="82" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="83" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="84" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="85" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="86" dependencies="1 2 80 81 84 82 83 85 92"/>
+      <Unknown index="87" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="88" dependencies="1 2 80 81 84 82 83 85 92"/>
+      <Unknown index="89" dependencies="2 80 81 84 82 83 85 92"/>
+      <Unknown index="90" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="91" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="92" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="93" dependencies="1 80 81 84 82 83 85 92"/>
+      <Unknown index="94" dependencies="80 81 84 82 83 85 92"/>
+      <Unknown index="95" dependencies="80 81 84 82 83 85 92"/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
@@ -679,9 +681,9 @@
       <Unknown index="106" dependencies=""/>
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="141"/>
       <Unknown index="142"/>
       <Unknown index="143"/>
       <Unknown index="144"/>
@@ -718,9 +720,9 @@
       <Unknown index="175"/>
       <Unknown index="176"/>
       <Unknown index="177"/>
+      <Unknown index="178"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
@@ -816,7 +818,7 @@
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
-      <Unknown index="141"/>
+      <Unknown index="139"/>
       <Unknown index="142"/>
       <Unknown index="143"/>
       <Unknown index="144"/>
@@ -853,6 +855,7 @@
       <Unknown index="175"/>
       <Unknown index="176"/>
       <Unknown index="177"/>
+      <Unknown index="178"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

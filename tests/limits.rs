@@ -1,6 +1,7 @@
 //! Each parameter's limits are defined once: values just outside the range a parameter's row
 //! declares (in modelDescription.xml and on every set) are also refused by `Params::validate`,
-//! which checks parameters given in code, with a message naming the parameter.
+//! which checks parameters given in code, with a message naming the parameter; every input and
+//! parameter has both bounds.
 
 use escooter::fmi2::variables::{Access, Kind, Value, VARIABLES};
 use escooter::model::limits::Range;
@@ -18,10 +19,8 @@ fn outside(range: Range) -> Vec<f64> {
     let above = |x: f64| x + x.abs() * 1e-9;
     let mut v = vec![f64::NAN, f64::INFINITY];
     match range {
-        Range::Any => {}
-        Range::NonNegative => v.push(below(0.0)),
-        Range::Positive => v.push(0.0),
-        Range::Between(lo, hi) => v.extend([below(lo), above(hi)]),
+        Range::Any => panic!("every parameter has a range"),
+        Range::Between(lo, hi) => v.extend([below(lo), above(hi), 1e300, -1e300]),
     }
     v
 }
@@ -66,28 +65,29 @@ fn the_column_angle_and_the_step_have_one_range() {
 }
 
 #[test]
-fn values_below_the_physical_minimum_are_set_alone_but_refused_at_initialisation() {
+fn every_input_and_parameter_has_a_min_and_a_max_that_params_validate_accepts() {
     let mut checked = 0;
-    for (limit, _) in Params::default().limited() {
-        let Some(least) = limit.least else {
+    for var in VARIABLES {
+        let settable = matches!(var.access, Access::Parameter { .. } | Access::Input { .. });
+        if !settable || var.kind == Kind::Boolean {
             continue;
+        }
+        let (Some(lo), Some(hi)) = var.range.bounds() else {
+            panic!("{} has no min/max", var.name);
         };
-        let var = VARIABLES.iter().find(|v| v.name == limit.name).unwrap();
-        let Access::Parameter { set, .. } = var.access else {
-            panic!("{} is a parameter", var.name);
-        };
-        let x = least * 0.5;
-        assert_eq!(var.check(Value::Real(x)), Ok(()), "{}", var.name);
-        let mut p = Params::default();
-        set(&mut p, Value::Real(x));
-        let err = p.validate().expect_err(var.name);
-        assert!(
-            err.contains(var.name) && err.contains("not physical"),
-            "{err}"
-        );
-        set(&mut p, Value::Real(least));
-        assert_eq!(p.validate(), Ok(()), "{} = {least}", var.name);
+        assert!(lo < hi, "{}", var.name);
+        if let Access::Parameter { set, .. } = var.access {
+            for x in [lo, hi] {
+                let mut p = Params::default();
+                set(&mut p, Value::Real(x));
+                // At a bound, a parameter passes the range check (a combination may still be
+                // refused: x_cg beyond the axles, a road band without harmonics).
+                if let Err(e) = p.validate() {
+                    assert!(!e.contains("refused"), "{} = {x}: {e}", var.name);
+                }
+            }
+        }
         checked += 1;
     }
-    assert_eq!(checked, 6);
+    assert!(checked >= 40, "{checked} variables");
 }

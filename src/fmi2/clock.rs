@@ -2,6 +2,7 @@
 //! fmi2SetupExperiment's start and stop, and the checks of fmi2DoStep's arguments.
 
 use super::slave::Failure;
+use super::wording::Short;
 
 /// Relative tolerance on currentCommunicationPoint and the stop time.
 const TIME_TOLERANCE: f64 = 1e-9;
@@ -10,12 +11,17 @@ const TIME_TOLERANCE: f64 = 1e-9;
 /// (if defined) finite and not before it.
 pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), Failure> {
     if !start.is_finite() {
-        return Err(Failure::error(format!("start time {start} is not finite")));
+        return Err(Failure::error(format!(
+            "start time {} is not finite",
+            Short(start)
+        )));
     }
     if let Some(stop) = stop {
         if !(stop.is_finite() && stop >= start) {
             return Err(Failure::error(format!(
-                "stop time {stop} must be finite and >= start time {start}"
+                "stop time {} must be finite and >= start time {}",
+                Short(stop),
+                Short(start)
             )));
         }
     }
@@ -59,26 +65,34 @@ impl Clock {
     pub fn step_end(&self, current: f64, step: f64) -> Result<f64, Failure> {
         if !(step.is_finite() && step >= 0.0) {
             return Err(Failure::error(format!(
-                "communication step size {step} must be finite and >= 0"
+                "communication step size {} must be finite and >= 0",
+                Short(step)
             )));
         }
         let now = self.now;
         if !current.is_finite() || (current - now).abs() > TIME_TOLERANCE * now.abs().max(1.0) {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint {current} does not match the instance's time {now}"
+                "currentCommunicationPoint {} does not match the instance's time {}",
+                Short(current),
+                Short(now)
             )));
         }
         let end = now + step;
         if let Some(stop) = self.stop {
             if end > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
-                    "a step of {step} s from t = {now} s would pass the stop time {stop} s set in fmi2SetupExperiment"
+                    "a step of {} s from t = {} s would pass the stop time {} s set in fmi2SetupExperiment",
+                    Short(step),
+                    Short(now),
+                    Short(stop)
                 )));
             }
         }
         if !end.is_finite() {
             return Err(Failure::error(format!(
-                "a step of {step} s from t = {now} s leaves the finite times"
+                "a step of {} s from t = {} s leaves the finite times",
+                Short(step),
+                Short(now)
             )));
         }
         Ok(end)

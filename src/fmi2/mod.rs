@@ -30,3 +30,4 @@ pub mod state_machine;
 pub mod table;
 pub mod value;
 pub mod variables;
+pub mod wording;

@@ -6,6 +6,7 @@ use super::description::{ScalarVariable, Start};
 use super::slave::{unknown, Failure};
 use super::state_machine::State;
 use super::value::{Kind, Type, Value};
+use super::wording::Short;
 
 /// How a variable is read or written, which fixes its causality.
 pub enum Role<D: 'static> {
@@ -85,10 +86,11 @@ impl<D> Row<D> {
         let above = self.max.is_some_and(|hi| x > hi);
         if x.is_nan() || below || above {
             return Err(format!(
-                "{} = {x} rejected: must be in [{}, {}]",
+                "{} = {} refused: must be in [{}, {}]",
                 self.name,
-                self.min.map_or("-inf".into(), |v| v.to_string()),
-                self.max.map_or("+inf".into(), |v| v.to_string()),
+                Short(x),
+                self.min.map_or("-inf".into(), |v| Short(v).to_string()),
+                self.max.map_or("+inf".into(), |v| Short(v).to_string()),
             ));
         }
         Ok(())

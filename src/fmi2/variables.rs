@@ -109,14 +109,7 @@ impl Variable {
             Value::Integer(i) => i as f64,
             Value::Boolean(_) => return Ok(()),
         };
-        if self.range.contains(x) {
-            return Ok(());
-        }
-        Err(format!(
-            "{} = {x} rejected: must be {}",
-            self.name,
-            self.range.wanted()
-        ))
+        self.range.check(self.name, x)
     }
 }
 
@@ -275,6 +268,7 @@ pub static VARIABLES: &[Variable] = &[
     param_real!(limits::TIRE_K, 108, Some("N/m"), NONE, tire_k, "Tyre-road contact stiffness"),
     param_real!(limits::TIRE_D, 109, Some("N.s/m"), NONE, tire_d, "Tyre-road contact damping"),
     param_real!(limits::TIRE_RADIUS, 140, M, NONE, tire_radius, "Tyre outer radius: wheel centre height above the road, arm of braking and accelerating forces (pneumatic tyre of the paper, 25 cm diameter)"),
+    param_real!(limits::VEHICLE_A_MAX, 141, MS2, NONE, vehicle_a_max, "Bound of the vehicle acceleration the rider feels: a faster change of speed is felt at this bound, the rest taken as an unfelt jump (logged as a warning)"),
     Variable {
         name: "tire.liftoff",
         vr: 110,

@@ -66,6 +66,10 @@ pub struct Params {
     pub exposure: ExposureParams,
     /// Fixed internal time step [s], aligned to absolute time (default 2 ms).
     pub step: f64,
+    /// Bound of the vehicle acceleration the rider feels [m/s2] (default 10, about 1 g): a
+    /// faster speed change is felt at this bound and the rest taken as an unfelt jump
+    /// (`docs/inputs.md#speed`).
+    pub vehicle_a_max: f64,
 }
 
 impl Default for Params {
@@ -94,6 +98,7 @@ impl Default for Params {
             health_exposure: 0.0,
             exposure: ExposureParams::default(),
             step: 2e-3,
+            vehicle_a_max: 10.0,
         }
     }
 }
@@ -133,7 +138,7 @@ impl Params {
     }
 
     /// Every real parameter with its limit, in variable-table order.
-    pub fn limited(&self) -> [(Limit, f64); 29] {
+    pub fn limited(&self) -> [(Limit, f64); 30] {
         [
             (limits::FRAME_MASS, self.frame_mass),
             (limits::RIDER_MASS, self.rider_mass),
@@ -155,6 +160,7 @@ impl Params {
             (limits::HANDS_X, self.hands.x),
             (limits::HANDS_Z, self.hands.z),
             (limits::G, self.g),
+            (limits::VEHICLE_A_MAX, self.vehicle_a_max),
             (limits::HEALTH_EXPOSURE, self.health_exposure),
             (limits::STEP, self.step),
             (limits::EXPOSURE_DAILY, self.exposure.daily),
@@ -170,12 +176,8 @@ impl Params {
     /// Checks every parameter against its [`limits`] and their combinations; the message
     /// names the offending parameter.
     pub fn validate(&self) -> Result<(), String> {
-        let limited = self.limited();
-        for (limit, value) in limited {
+        for (limit, value) in self.limited() {
             limit.check(value)?;
-        }
-        for (limit, value) in limited {
-            limit.check_physical(value)?;
         }
         if self.x_cg.abs() >= self.wheelbase / 2.0 {
             return Err(format!(
