@@ -215,17 +215,20 @@ fn bumps_at_varying_speed(f: &Fmu, t: f64) {
 }
 
 /// The motion at varying speed includes the vehicle's own acceleration
-/// (`docs/model.md#varying-speed`), recorded when it was added; the distance and the road
-/// under both wheels are still those recorded at 235733a, before it.
+/// (`docs/model.md#varying-speed`); the distance and the road under both wheels are still
+/// those recorded at 235733a, before it. Recorded again when the speed set before the first
+/// step became the initial condition (3 m/s, no longer a jump from the 20 km/h start value):
+/// the same ride as with 3 m/s set before initialisation.
 #[test]
 fn external_road_with_input_derivatives_and_varying_speed() {
+    let want = "0d41a0a5ded3b5ce8f775f7a58703489c6fabea3c91c00c81413374533bc8194";
     let f = Fmu::new("golden_external");
     set(&f, "road.phi0", 0.0);
-    let digest = ride(&f, 5e-3, 2_000, bumps_at_varying_speed);
-    assert_eq!(
-        digest,
-        "2be6e0776b06efcb4a14cd915a97e4f34d212f906a2a4d9df324a98baf8c97a3"
-    );
+    assert_eq!(ride(&f, 5e-3, 2_000, bumps_at_varying_speed), want);
+    let f = Fmu::new("golden_external_at_3");
+    set(&f, "road.phi0", 0.0);
+    set(&f, "speed", 3.0);
+    assert_eq!(ride(&f, 5e-3, 2_000, bumps_at_varying_speed), want);
     let f = Fmu::new("golden_external_kinematics");
     set(&f, "road.phi0", 0.0);
     let digest = ride_hashing(&f, KINEMATIC, 5e-3, 2_000, bumps_at_varying_speed);
@@ -288,7 +291,7 @@ fn hand_arm_outputs_in_the_golden_rides() {
         "f5c7ada50772a207dd3908fae23d912678c77485a2049fe2a2df131666eb7885",
         "538c0d18db7e20f7cc24351d523312b4c39c44cbfa1f80ceb2024b22de02a8cc",
         "a8e0652642de4d59e9bb5afc6da5b1b93bd5810b567967166dab82e937e87dea",
-        "81006c8a156c79807afce9a6f4eca95c92685a56c7138fc37f858776a8e143e2",
+        "99977799ba62ba35401bed596f467341690153ea31e1e3460ce5e98a263c12bf",
         "c22d0834bc2874701cecd24af654c7e5df3b1509ec5de0e7a5372b7abebdcf77",
     ];
     assert_eq!(digests, want);

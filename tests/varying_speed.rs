@@ -223,7 +223,7 @@ fn braking_transient_matches_an_independent_integrator() {
 #[test]
 fn a_speed_change_without_derivative_is_an_impulse_spread_over_the_next_step() {
     let p = flat(false);
-    let (dt, dv) = (0.01, -0.6);
+    let (dt, dv) = (0.01, -0.06);
     let mut jump = Simulator::new(&p, ramp(6.0, 0.0), 0.0).unwrap();
     let mut explicit = jump.clone();
     ride(&mut jump, ramp(6.0, 0.0), dt, 0.5);

@@ -10,12 +10,15 @@ use super::state_machine::{Interface, State};
 use super::variables::{
     default_inputs, find, Access, Kind, Value, ROAD_HEIGHT_VR, SPEED_VR, STATE_VRS,
 };
+use super::wording::article;
 use crate::model::continuous::{
     indicators, nominals, ContinuousRide, Drive, Known, Rhs, StateVector, DISTANCE,
     EVENT_INDICATORS, INT2, INT4, PLANT_STATES, STATES,
 };
 use crate::model::dynamics::{CHANNEL_COUNT, MECH};
+use crate::model::limits::Short;
 use crate::model::outputs::{Part, RideState};
+use crate::model::simulator::SpeedJump;
 use crate::model::{Inputs, Outputs, Params, Simulator};
 
 /// Everything an instance is, apart from its logger: what fmi2GetFMUstate saves.
@@ -242,8 +245,9 @@ impl Scooter {
             | Access::Derivative(_)
             | Access::EventIndicator(_) => {
                 return Err(Failure::error(format!(
-                    "{} is a {} and cannot be set",
+                    "{} is {} {} and cannot be set",
                     var.name,
+                    article(var.causality()),
                     var.causality()
                 )))
             }
@@ -261,12 +265,6 @@ impl Scooter {
         if order != 1 {
             return Err(Failure::error(format!(
                 "derivative order {order} of {} is not supported (only 1)",
-                var.name
-            )));
-        }
-        if !value.is_finite() {
-            return Err(Failure::discard(format!(
-                "derivative of {} = {value} is not finite",
                 var.name
             )));
         }
@@ -308,7 +306,8 @@ impl Scooter {
     pub fn do_step(&mut self, current: f64, step: f64) -> CallResult {
         if !(step.is_finite() && step >= 0.0) {
             return Err(Failure::error(format!(
-                "communication step size {step} must be finite and >= 0"
+                "communication step size {} must be finite and >= 0",
+                Short(step)
             )));
         }
         let stop = self.data.stop_time;
@@ -317,26 +316,37 @@ impl Scooter {
         let tolerance = TIME_TOLERANCE * now.abs().max(1.0);
         if !current.is_finite() || (current - now).abs() > tolerance {
             return Err(Failure::error(format!(
-                "currentCommunicationPoint {current} does not match the instance's time {now}"
+                "currentCommunicationPoint {} does not match the instance's time {}",
+                Short(current),
+                Short(now)
             )));
         }
         if let Some(stop) = stop {
             if now + step > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
                 return Err(Failure::error(format!(
-                    "a step of {step} s from t = {now} s would pass the stop time {stop} s set in fmi2SetupExperiment"
+                    "a step of {} s from t = {} s would pass the stop time {} s set in fmi2SetupExperiment",
+                    Short(step),
+                    Short(now),
+                    Short(stop)
                 )));
             }
         }
         let cells = (sim.elapsed() + step) / sim.params().step;
         if cells > MAX_GRID_STEPS {
             return Err(Failure::error(format!(
-                "a step of {step} s from t = {now} s would take the ride past {MAX_GRID_STEPS} internal steps of solver.step = {} s",
-                sim.params().step
+                "a step of {} s from t = {} s would take the ride past {MAX_GRID_STEPS} internal steps of solver.step = {} s",
+                Short(step),
+                Short(now),
+                Short(sim.params().step)
             )));
         }
-        sim.advance(step).map_err(Failure::error)?;
+        let jump = sim.advance(step).map_err(Failure::error)?;
+        let a_max = sim.params().vehicle_a_max;
         self.fresh = Fresh::NONE;
-        Ok(fmi2OK)
+        match jump {
+            None => Ok(fmi2OK),
+            Some(j) => Err(Failure::warning(speed_jump_message(&j, a_max))),
+        }
     }
 }
 
@@ -433,6 +443,19 @@ impl Slave for Scooter {
     fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
         super::serialize::deserialize(bytes)
     }
+}
+
+/// The warning of a speed change faster than `vehicle.a_max` (`docs/inputs.md#speed`).
+fn speed_jump_message(j: &SpeedJump, a_max: f64) -> String {
+    format!(
+        "speed changed by {} m/s in the step of {} s from t = {} s: {} m/s2, above vehicle.a_max = {} m/s2; \
+         felt at that bound, the rest taken as a jump the rider does not feel",
+        Short(j.dv),
+        Short(j.step),
+        Short(j.time),
+        Short(j.implied),
+        Short(a_max)
+    )
 }
 
 /// A value reference as a known of the directional derivative: a state or an input.

@@ -13,6 +13,7 @@ use crate::fmi2::logging::Logger;
 use crate::fmi2::slave::{CallResult, Failure, Instance};
 use crate::fmi2::state_machine::Interface;
 use crate::fmi2::value::Value;
+use crate::fmi2::wording::article;
 
 /// fmi3InstantiateCoSimulation: validates every argument before allocating.
 ///
@@ -184,8 +185,10 @@ fn check_type<M: Fmi3Slave>(vr: u32, want: Type3) -> Result<(), Failure> {
     match found {
         Some(t) if t == want => Ok(()),
         Some(t) => Err(Failure::error(format!(
-            "value reference {vr} is a {} variable, not {} (use fmi3{}{})",
+            "value reference {vr} is {} {} variable, not {} {} (use fmi3{}{})",
+            article(t.tag()),
             t.tag(),
+            article(want.tag()),
             want.tag(),
             "Get/Set",
             t.accessor()

@@ -5,6 +5,7 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use super::dialect::in_fmi3_terms;
 use super::ffi::{fmi3Error, fmi3Instance, fmi3Status};
 use super::state_machine::{allowed_in, interface_name, mask, name, Call};
 use crate::fmi2::guard::{instance, panic_message};
@@ -45,6 +46,7 @@ pub unsafe fn with_instance<M: Slave, F: FnOnce(&mut Instance<M>) -> CallResult>
     match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
         Ok(Ok(status)) => status,
         Ok(Err(Failure { status, message })) => {
+            let message = in_fmi3_terms(&message);
             inst.logger.log(status, &format!("{function}: {message}"));
             status
         }
@@ -54,7 +56,7 @@ pub unsafe fn with_instance<M: Slave, F: FnOnce(&mut Instance<M>) -> CallResult>
                 fmi3Error,
                 &format!(
                     "{function}: internal error ({}); the instance can now only be reset or freed",
-                    panic_message(&panic)
+                    in_fmi3_terms(&panic_message(&panic))
                 ),
             );
             fmi3Error

@@ -14,6 +14,7 @@
 pub mod abi;
 pub mod calls;
 pub mod description;
+pub mod dialect;
 pub mod ffi;
 pub mod guard;
 pub mod me_abi;

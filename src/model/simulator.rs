@@ -8,7 +8,7 @@ use super::contact_screen::RATES;
 use super::dynamics::{ContactMode, RoadSample, CHANNEL_COUNT, MECH};
 use super::hand_arm::HandChain;
 use super::layout::{pad, unpad, weighted_outputs, Padded, WeightedOutputs, HERMITE, PADDED};
-use super::limits;
+use super::limits::{self, Short};
 use super::metrics::Channels;
 use super::outputs::HandsIso;
 use super::params::Params;
@@ -43,6 +43,9 @@ pub struct Inputs {
     /// d speed / dt [m/s2].
     pub speed_rate: f64,
 }
+
+/// The start of a ride on its grid.
+const ORIGIN: GridTime = GridTime { n: 0, frac: 0.0 };
 
 /// A time on the internal grid: grid point `n` plus an offset `frac` in `[0, step)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -86,6 +89,20 @@ pub struct Simulator {
     changes: Option<Vec<ContactChange>>,
 }
 
+/// A change of speed faster than `vehicle.a_max` over a step: felt at the bound, the rest
+/// taken as a jump the rider does not feel (`docs/inputs.md#speed`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedJump {
+    /// Time of the step's start [s].
+    pub time: f64,
+    /// The step's length [s].
+    pub step: f64,
+    /// Velocity change over the step [m/s].
+    pub dv: f64,
+    /// The acceleration it implies, `|dv| / step` [m/s2].
+    pub implied: f64,
+}
+
 /// A contact change located inside a piece: its time and the contact mode from then on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContactChange {
@@ -101,13 +118,13 @@ impl Simulator {
         params.validate()?;
         check_inputs(&inputs)?;
         if !start_time.is_finite() {
-            return Err(format!("start time {start_time} is not finite"));
+            return Err(format!("start time {} is not finite", Short(start_time)));
         }
         let plant = Arc::new(Plant::new(params));
         let road = RoadProfile::new(&params.road)?;
         let channels = Channels::new(params.step, MTVV_WINDOW)?;
         let hands = HandChain::new(&plant);
-        let origin = GridTime { n: 0, frac: 0.0 };
+        let origin = ORIGIN;
         let mut sim = Simulator {
             x: Box::new([0.0; PADDED]),
             next: Box::new([0.0; PADDED]),
@@ -323,7 +340,10 @@ impl Simulator {
         let distance = self.distance();
         let old = &self.segment.inputs;
         let speed_now = old.speed + old.speed_rate * self.since_segment(self.now);
-        if inputs.speed != speed_now {
+        if self.now == ORIGIN {
+            // Before the ride has moved, the speed is where it starts, not a change.
+            self.accel.restart(inputs.speed_rate);
+        } else if inputs.speed != speed_now {
             self.accel.jump(inputs.speed - speed_now);
         }
         self.segment = Segment {
@@ -340,11 +360,21 @@ impl Simulator {
     }
 
     /// Advances by `dt` seconds (any length; the internal grid stays aligned to absolute time).
-    pub fn advance(&mut self, dt: f64) -> Result<(), String> {
+    /// Returns the change of speed over the step if it was faster than `vehicle.a_max`.
+    pub fn advance(&mut self, dt: f64) -> Result<Option<SpeedJump>, String> {
         if !(dt >= 0.0 && dt.is_finite()) {
-            return Err(format!("step size {dt} must be finite and >= 0"));
+            return Err(format!("step size {} must be finite and >= 0", Short(dt)));
         }
-        self.accel.begin_step(self.segment.inputs.speed_rate, dt);
+        let rate = self.segment.inputs.speed_rate;
+        let jump = self
+            .accel
+            .begin_step(rate, dt, self.params().vehicle_a_max)
+            .map(|(dv, implied)| SpeedJump {
+                time: self.time(),
+                step: dt,
+                dv,
+                implied,
+            });
         let target = self.grid_time(self.elapsed() + dt);
         while self.now != target {
             if self.now.n == target.n {
@@ -358,7 +388,7 @@ impl Simulator {
                 self.grid_step();
             }
         }
-        Ok(())
+        Ok(jump)
     }
 
     /// The grid time of an elapsed time, snapped to the grid when within [`GRID_SNAP`].
@@ -746,17 +776,10 @@ pub fn load_inputs(d: &mut Decoder) -> Result<Inputs, String> {
 
 /// Rejects inputs the model cannot ride on.
 pub fn check_inputs(i: &Inputs) -> Result<(), String> {
-    let values = [
-        ("road_height", i.road_height),
-        ("speed", i.speed),
-        ("derivative of road_height", i.road_height_rate),
-        ("derivative of speed", i.speed_rate),
-    ];
-    if let Some((name, v)) = values.iter().find(|(_, v)| !v.is_finite()) {
-        return Err(format!("{name} = {v} is not a finite number"));
-    }
     limits::ROAD_HEIGHT.check(i.road_height)?;
     limits::SPEED.check(i.speed)?;
+    limits::ROAD_HEIGHT_RATE.check(i.road_height_rate)?;
+    limits::SPEED_RATE.check(i.speed_rate)?;
     Ok(())
 }
 

@@ -27,6 +27,44 @@ const NEGLIGIBLE: f64 = 1e-30;
 /// thousand): past this the map is cleared rather than grown.
 const MAX_STEPS: usize = 8192;
 
+/// The part of a velocity change the rider feels (`docs/inputs.md#speed`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limited {
+    /// The acceleration felt over the interval, within `[-a_max, a_max]` [m/s2].
+    pub accel: f64,
+    /// The implied `|a|` when it was clipped [m/s2]: the rest of the change is a jump the
+    /// rider does not feel (the speed still follows the master's).
+    pub excess: Option<f64>,
+}
+
+/// The acceleration felt when the speed changes by `dv` over `h` seconds: `dv / h`, clipped
+/// to `±a_max`. Over no time (`h <= 0`) nothing is felt and any change is all excess.
+pub fn limited(dv: f64, h: f64, a_max: f64) -> Limited {
+    if h > 0.0 {
+        clipped(dv / h, a_max)
+    } else {
+        Limited {
+            accel: 0.0,
+            excess: (dv != 0.0).then_some(f64::INFINITY),
+        }
+    }
+}
+
+/// An acceleration `a` clipped to `±a_max`.
+fn clipped(a: f64, a_max: f64) -> Limited {
+    if a.abs() <= a_max {
+        Limited {
+            accel: a,
+            excess: None,
+        }
+    } else {
+        Limited {
+            accel: a_max.copysign(a),
+            excess: Some(a.abs()),
+        }
+    }
+}
+
 /// What a piece of length `h` in one contact mode adds per unit `a`.
 #[derive(Clone, Debug)]
 struct AccelStep {
@@ -152,16 +190,27 @@ impl VehicleAccel {
         self.pending += dv;
     }
 
+    /// A change of the speed before the ride has moved: the initial condition, not an
+    /// acceleration. The ride starts accelerating at `rate`.
+    pub fn restart(&mut self, rate: f64) {
+        self.now = rate;
+        self.pending = 0.0;
+    }
+
     /// The acceleration of a step of `dt` seconds with the speed ramping at `rate`: the ramp
     /// plus every jump since the last step, spread over this one (an impulse of exactly the
-    /// jump). A step of zero length keeps the jumps for the next.
-    pub fn begin_step(&mut self, rate: f64, dt: f64) {
-        if dt > 0.0 && self.pending != 0.0 {
-            self.now = rate + self.pending / dt;
-            self.pending = 0.0;
-        } else if dt > 0.0 {
-            self.now = rate;
+    /// jump), clipped to `±a_max` ([`limited`]). A step of zero length keeps the jumps for the
+    /// next. Returns what was clipped: the velocity change over the step and its implied `|a|`.
+    pub fn begin_step(&mut self, rate: f64, dt: f64, a_max: f64) -> Option<(f64, f64)> {
+        if dt.is_nan() || dt <= 0.0 {
+            return None;
         }
+        let dv = self.pending;
+        let implied = if dv != 0.0 { rate + dv / dt } else { rate };
+        self.pending = 0.0;
+        let felt = clipped(implied, a_max);
+        self.now = felt.accel;
+        felt.excess.map(|a| (dv + rate * dt, a))
     }
 
     /// Adds the response to `a` over a piece of length `h` in `mode` to the mechanical part of
