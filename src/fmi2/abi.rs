@@ -65,7 +65,9 @@ macro_rules! export_fmi2 {
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
                 // SAFETY: the caller keeps this function's FMI 2.0 contract (valid or null
                 // pointers, strings NUL-terminated); `contained` catches any panic.
-                contained((), || unsafe { free_instance::<Model>(c) })
+                contained((), || unsafe {
+                    free_instance::<Model>(c, "fmi2FreeInstance")
+                })
             }
 
             #[no_mangle]

@@ -474,14 +474,14 @@ pub unsafe fn status<T>(value: *mut T, answer: Option<T>, kind: fmi2StatusKind) 
     }
 }
 
-/// fmi2FreeInstance.
+/// fmi2FreeInstance (or fmi3FreeInstance: `function`, for the log).
 ///
 /// # Safety
 /// `c` must be null or an instance pointer.
-pub unsafe fn free_instance<M: Slave>(c: fmi2Component) {
+pub unsafe fn free_instance<M: Slave>(c: fmi2Component, function: &str) {
     // SAFETY: `c` is null or an instance pointer (the caller's contract).
     if let Some(i) = unsafe { super::guard::instance::<M>(c) } {
-        i.logger.log(fmi2OK, "fmi2FreeInstance: instance freed");
+        i.logger.log(fmi2OK, &format!("{function}: instance freed"));
         i.magic = 0;
         // SAFETY: `i` came from `Box::into_raw` in `instantiate` and is freed once: its magic
         // is cleared first, so a second fmi2FreeInstance finds no instance.

@@ -92,7 +92,7 @@ macro_rules! export_fmi3 {
                 // SAFETY: `instance` is null or from an fmi3Instantiate function (FMI 3.0); the
                 // FMI 2.0 body checks it; `contained` catches any panic.
                 contained((), || unsafe {
-                    $crate::fmi2::calls::free_instance::<Model>(instance)
+                    $crate::fmi2::calls::free_instance::<Model>(instance, "fmi3FreeInstance")
                 })
             }
 

@@ -6,6 +6,7 @@
 //! ride's duration to the daily riding time `exposure.daily`.
 
 use super::iso2631::{zone, EIGHT_HOURS};
+use super::limits::Short;
 
 /// Riding time per day reported when the acceleration is zero (no riding time reaches a
 /// value) [s]: about 32 years, finite so that every master can store it.
@@ -55,8 +56,9 @@ impl ExposureParams {
         ] {
             if action > limit {
                 return Err(format!(
-                    "exposure.{name}_action = {action} must not exceed exposure.{name}_limit = \
-                     {limit}"
+                    "exposure.{name}_action = {} must not exceed exposure.{name}_limit = {}",
+                    Short(action),
+                    Short(limit)
                 ));
             }
         }

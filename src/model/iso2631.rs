@@ -4,7 +4,7 @@
 //!
 //! ISO gives health guidance for seated people; like the paper, the FMU applies it at the feet.
 
-use super::limits;
+use super::limits::{self, Short};
 
 /// Total vibration value `sqrt(awx^2 + awz^2)` with k = 1 on both axes (standing person).
 pub fn total_value(awx_rms: f64, awz_rms: f64) -> f64 {
@@ -120,7 +120,9 @@ impl HealthGuidance {
             Ok(())
         } else {
             Err(format!(
-                "health guidance: need 0 < lower ({lo}) <= upper ({hi}), both finite"
+                "health.lower_8h ({}) must not exceed health.upper_8h ({})",
+                Short(lo),
+                Short(hi)
             ))
         }
     }

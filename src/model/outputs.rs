@@ -341,9 +341,11 @@ impl Outputs {
         let exposure = if p.health_exposure > 0.0 {
             p.health_exposure
         } else {
-            // At the very start the bounds would be infinite; one internal step keeps them finite.
-            sim.elapsed().max(p.step)
+            sim.elapsed()
         };
+        // Shorter than one internal step (the very start, a subnormal health.exposure) the
+        // bounds would overflow: one step keeps them finite.
+        let exposure = exposure.max(p.step);
         let (health_lower, health_upper) = p.health.bounds(exposure);
         self.comfort_index = feet.a_v;
         self.comfort_category = comfort_category(feet.a_v);

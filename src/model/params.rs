@@ -3,7 +3,7 @@
 
 use super::exposure::ExposureParams;
 use super::iso2631::HealthGuidance;
-use super::limits::{self, Limit};
+use super::limits::{self, Limit, Short};
 use super::road::RoadParams;
 
 /// A point of the main body, in the frame of `docs/model.md#frame` (x forward, z up, origin midway
@@ -182,15 +182,15 @@ impl Params {
         if self.x_cg.abs() >= self.wheelbase / 2.0 {
             return Err(format!(
                 "body.x_cg = {} must lie between the axles (|x_cg| < wheelbase/2 = {})",
-                self.x_cg,
-                self.wheelbase / 2.0
+                Short(self.x_cg),
+                Short(self.wheelbase / 2.0)
             ));
         }
         let periods = 1.0 / self.step;
         if (periods - periods.round()).abs() > 1e-6 {
             return Err(format!(
                 "solver.step = {} s must divide 1 s (for the 1 s MTVV window)",
-                self.step
+                Short(self.step)
             ));
         }
         self.road.validate()?;

@@ -3,7 +3,7 @@
 use std::f64::consts::PI;
 
 use super::harmonics::{index_range, MAX_HARMONIC_INDEX};
-use crate::model::limits;
+use crate::model::limits::{self, Short};
 
 /// Amplitude convention of `docs/model.md#road-amplitude` (FMI Integer values pinned: 1 = Iso, 2 =
 /// Paper).
@@ -83,7 +83,8 @@ impl RoadParams {
         if self.omega_min > self.omega_max {
             return Err(format!(
                 "road.omega_min ({}) must not exceed road.omega_max ({})",
-                self.omega_min, self.omega_max
+                Short(self.omega_min),
+                Short(self.omega_max)
             ));
         }
         if self.phi0 == 0.0 {
@@ -93,18 +94,18 @@ impl RoadParams {
         let d_omega = self.d_omega();
         if self.omega_max / d_omega > MAX_HARMONIC_INDEX as f64 {
             return Err(format!(
-                "road.length*road.omega_max/(2*pi) = {:.0} exceeds the limit {MAX_HARMONIC_INDEX} \
-                 (the synthesized table would be too large): shorten road.length or lower \
-                 road.omega_max",
-                self.omega_max / d_omega
+                "road.length*road.omega_max/(2*pi) = {} exceeds {MAX_HARMONIC_INDEX} (too many \
+                 harmonics): shorten road.length or lower road.omega_max",
+                Short(self.omega_max / d_omega)
             ));
         }
         if index_range(d_omega, self.omega_min, self.omega_max).is_none() {
             return Err(format!(
-                "no harmonic Omega_i = i*2*pi/road.length (spacing {d_omega} rad/m) lies in \
-                 [road.omega_min, road.omega_max] = [{}, {}] rad/m: widen the band or lengthen \
-                 the road",
-                self.omega_min, self.omega_max
+                "no harmonic (spacing 2 pi/road.length = {} rad/m) in [road.omega_min, \
+                 road.omega_max] = [{}, {}] rad/m: widen the band",
+                Short(d_omega),
+                Short(self.omega_min),
+                Short(self.omega_max)
             ));
         }
         Ok(())
