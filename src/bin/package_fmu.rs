@@ -7,13 +7,13 @@
 use std::fs;
 use std::path::Path;
 
-use escooter::fmi2::documentation::{variables_html, variables_markdown};
+use escooter::fmi2::documentation::{fill, variables_markdown, Archive};
 use escooter::fmi2::model_description::{model_description, MODEL_IDENTIFIER};
 use escooter::packaging::{self, Folder};
 
 fn pack(so: &Path, static_dir: &Path, out: &Path) -> std::io::Result<()> {
-    // The documentation page's variable list is generated from the variable table.
-    let page = |text: String| text.replace("<!-- VARIABLES -->", &variables_html());
+    // The documentation page is generated from docs/ and the variable table.
+    let page = |text: String| fill(Archive::Fmi2, &text);
     packaging::pack(
         out,
         &model_description(),

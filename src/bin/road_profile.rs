@@ -40,8 +40,12 @@ The --speed form is an fmpy input file (header of names, first column `time`) fo
 `road_height` input: time = distance/speed, so simulate with the same constant `speed` input.
 The FMU adds `road_height` to its own built-in road: set road.phi0 = 0 in the FMU so the road
 is not counted twice. fmpy may refuse the extra `road_height_rate` column (not an FMU input),
-so leave out --slope for fmpy. fmpy interpolates linearly between rows: use a step well below
-the shortest wavelength (2*pi/omega_max = 0.33 m by default), e.g. 0.01 m.
+so leave out --slope for fmpy's input=. fmpy interpolates the rows linearly at each
+communication point and sets the value there; the FMU holds it over the step (a staircase with
+no rate for the tyre damper). Use rows well below the shortest wavelength (2*pi/omega_max =
+0.33 m by default), e.g. 0.01 m, and communication steps of 1 ms or less: the comfort index is
+then within about 1 % of the built-in road's, within 0.1 % with the rate given as the input's
+derivative (FMI 2.0; docs/inputs.md#road-sampling).
 ";
 
 /// Parsed command line.

@@ -21,6 +21,7 @@ pub mod framing;
 pub mod guard;
 pub mod instance;
 pub mod logging;
+pub mod markdown;
 pub mod me;
 pub mod me_calls;
 pub mod model_description;

@@ -29,8 +29,21 @@ pub fn in_fmi3_terms(message: &str) -> Cow<'_, str> {
     if !(message.contains("fmi2") || message.contains("FMI 2.0") || message.contains("FMUstate")) {
         return Cow::Borrowed(message);
     }
-    let mut out = String::with_capacity(message.len() + 16);
-    let mut rest = message;
+    Cow::Owned(
+        fmi3_names(message)
+            .replace("FMI 2.0", "FMI 3.0")
+            .replace("FMUstate", "FMUState"),
+    )
+}
+
+/// `text` with every `fmi2...` function, type or constant name replaced by its FMI 3.0
+/// counterpart.
+pub fn fmi3_names(text: &str) -> Cow<'_, str> {
+    if !text.contains("fmi2") {
+        return Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 16);
+    let mut rest = text;
     while let Some(at) = rest.find("fmi2") {
         out.push_str(&rest[..at]);
         let tail = &rest[at..];
@@ -49,10 +62,7 @@ pub fn in_fmi3_terms(message: &str) -> Cow<'_, str> {
         rest = &tail[len..];
     }
     out.push_str(rest);
-    Cow::Owned(
-        out.replace("FMI 2.0", "FMI 3.0")
-            .replace("FMUstate", "FMUState"),
-    )
+    Cow::Owned(out)
 }
 
 #[cfg(test)]

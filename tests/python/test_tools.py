@@ -54,7 +54,10 @@ def test_ride_verdict_format_is_stable():
         "  feet.awz_rms            2.720 m/s2",
         "  feet.awx_rms            1.159 m/s2",
         "  comfort.index           2.956 m/s2  -> 5: extremely uncomfortable",
+        "    ISO 2631-1 Annex C: the ride's own r.m.s., whatever its length",
         "  health.index            2.720 m/s2  -> 0: below the caution zone",
+        "    ISO 2631-1 Annex B caution zone for 180.0 s of exposure (the ride's own length; "
+        "the zone is guidance for 4-8 h)",
         "  feet.vdv_z             12.785 m/s1.75",
         "  feet.mtvv_z             4.583 m/s2",
         "  feet.crest_z            3.947",
@@ -67,9 +70,10 @@ def test_ride_daily_verdict_format_is_stable():
            "exposure.wbv_time_to_action": 4800.0, "exposure.wbv_time_to_limit": 25392.0,
            "exposure.hav_a8": 1.0, "exposure.hav_zone": 0,
            "exposure.hav_time_to_action": 45000.0, "exposure.hav_time_to_limit": 1e9}
-    res = {k: np.array([0.0, v]) for k, v in end.items()}
+    res = {k: np.array([0.0, v]) for k, v in end.items()} | {"time": np.array([0.0, 180.0])}
     assert ride.daily_verdict(res, 2.0) == "\n".join([
         "daily exposure (Directive 2002/44/EC), 2.00 h of such riding a day",
+        "    every value for exposure.daily = 2.00 h a day of rides like this one (180.0 s)",
         "  whole body A(8)         0.613 m/s2, VDV 8.200 m/s1.75  -> 1: between the action and "
         "the limit value",
         "    riding time a day to the action value 1.33 h, to the limit value 7.05 h",
@@ -128,3 +132,17 @@ def test_ride_ensemble_through_the_fmu(fmu, tmp_path, capsys):
     assert len(set(values)) == 3, "each seed rides its own road"
     mean = float(np.mean(values))
     assert f"{mean:10.3f} ±" in printed
+
+
+def test_the_verdicts_of_a_short_ride_say_which_duration_each_assumes(fmu, tmp_path, capsys):
+    """200 m at 20 km/h (36 s): extremely uncomfortable, below the health caution zone for its
+    own 36 s, above the whole-body daily limit value at 2 h a day; each line says which."""
+    assert ride.main(["--distance", "200", "--out", str(tmp_path), "--fmu", str(fmu)]) == 0
+    printed = capsys.readouterr().out
+    assert "-> 5: extremely uncomfortable\n    ISO 2631-1 Annex C: the ride's own r.m.s." in printed
+    assert ("-> 0: below the caution zone\n    ISO 2631-1 Annex B caution zone for 36.0 s of "
+            "exposure (the ride's own length" in printed)
+    assert "every value for exposure.daily = 2.00 h a day of rides like this one (36.0 s)" in printed
+    assert "-> 2: above the limit value" in printed
+    assert ("each verdict for its own duration: comfort for the ride as it is, health for 36.0 s "
+            "of exposure, the daily values for 2.00 h a day") in printed

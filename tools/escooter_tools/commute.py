@@ -65,8 +65,11 @@ def verdict(run: Run) -> str:
         f"  comfort.index      {half:10.3f} m/s2 after the AB kilometre",
         f"  comfort.index      {s['comfort.index']:10.3f} m/s2 at the end  -> "
         f"{int(s['comfort.category'])}: {label(COMFORT, s['comfort.category'])}",
+        "    ISO 2631-1 Annex C: the commute's own r.m.s., whatever its length",
         f"  health.index       {s['health.index']:10.3f} m/s2  -> "
         f"{int(s['health.zone'])}: {label(HEALTH, s['health.zone'])}",
+        f"    ISO 2631-1 Annex B caution zone for {float(run.time[-1]):.1f} s of exposure (the "
+        "commute's own length; the zone is guidance for 4-8 h)",
         f"  feet.awz_rms       {s['feet.awz_rms']:10.3f} m/s2",
         f"  feet.awx_rms       {s['feet.awx_rms']:10.3f} m/s2",
         f"  feet.vdv_z         {s['feet.vdv_z']:10.3f} m/s1.75",

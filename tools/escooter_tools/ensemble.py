@@ -97,6 +97,7 @@ def report(results: Mapping[str, Sequence[float]], speed_kmh: float, distance: f
     else:
         lines.append(f"  comfort category   not settled at 95 %: {low} ({COMFORT[low]}) to "
                      f"{high} ({COMFORT[high]}); ride more seeds")
+    lines.append("    ISO 2631-1 Annex C: each ride's own r.m.s., whatever its length")
     health = est["health.index"]
     lower, upper = results["health.lower"][0], results["health.upper"][0]
     zlow, zhigh = health_zone(health.low, lower, upper), health_zone(health.high, lower, upper)
@@ -105,4 +106,6 @@ def report(results: Mapping[str, Sequence[float]], speed_kmh: float, distance: f
     else:
         lines.append(f"  health zone        not settled at 95 %: {zlow} ({HEALTH[zlow]}) to "
                      f"{zhigh} ({HEALTH[zhigh]}); ride more seeds")
+    lines.append(f"    ISO 2631-1 Annex B caution zone for {distance / (speed_kmh / 3.6):.1f} s of "
+                 "exposure (each ride's own length; the zone is guidance for 4-8 h)")
     return "\n".join(lines)

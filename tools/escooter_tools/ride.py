@@ -84,8 +84,23 @@ def label(labels: list[str], value: float) -> str:
     return labels[i] if 0 <= i < len(labels) else f"unknown ({i})"
 
 
-def verdict(res: Result, speed_kmh: float) -> str:
+def comfort_basis() -> str:
+    """What the comfort verdict rests on: the ride's own r.m.s., no duration."""
+    return "    ISO 2631-1 Annex C: the ride's own r.m.s., whatever its length"
+
+
+def health_basis(exposure_s: float, own: bool) -> str:
+    """What the health verdict rests on: the Annex B caution zone for an exposure."""
+    which = "the ride's own length" if own else "health.exposure"
+    return (f"    ISO 2631-1 Annex B caution zone for {exposure_s:.1f} s of exposure ({which}; "
+            "the zone is guidance for 4-8 h)")
+
+
+def verdict(res: Result, speed_kmh: float, health_exposure: float = 0.0) -> str:
+    """The ISO 2631-1 verdicts at the end of the ride, each with the standard and the
+    duration it rests on (health: the ride's own length unless `health_exposure` > 0)."""
     end = {name: float(values[-1]) for name, values in res.items()}
+    exposure = health_exposure if health_exposure > 0 else end["time"]
     return "\n".join([
         "e-scooter ride (ISO 2631-1 at the feet)",
         f"  distance           {end['distance']:10.1f} m in {end['time']:.1f} s",
@@ -94,8 +109,10 @@ def verdict(res: Result, speed_kmh: float) -> str:
         f"  feet.awx_rms       {end['feet.awx_rms']:10.3f} m/s2",
         f"  comfort.index      {end['comfort.index']:10.3f} m/s2  -> "
         f"{int(end['comfort.category'])}: {label(COMFORT, end['comfort.category'])}",
+        comfort_basis(),
         f"  health.index       {end['health.index']:10.3f} m/s2  -> "
         f"{int(end['health.zone'])}: {label(HEALTH, end['health.zone'])}",
+        health_basis(exposure, health_exposure <= 0),
         f"  feet.vdv_z         {end['feet.vdv_z']:10.3f} m/s1.75",
         f"  feet.mtvv_z        {end['feet.mtvv_z']:10.3f} m/s2",
         f"  feet.crest_z       {end['feet.crest_z']:10.3f}",
@@ -118,6 +135,8 @@ def daily_verdict(res: Result, daily_hours: float) -> str:
     end = {name: float(values[-1]) for name, values in res.items()}
     return "\n".join([
         f"daily exposure (Directive 2002/44/EC), {daily_hours:.2f} h of such riding a day",
+        f"    every value for exposure.daily = {daily_hours:.2f} h a day of rides like this one "
+        f"({end['time']:.1f} s)",
         f"  whole body A(8)    {end['exposure.wbv_a8']:10.3f} m/s2, "
         f"VDV {end['exposure.wbv_vdv']:.3f} m/s1.75  -> "
         f"{int(end['exposure.wbv_zone'])}: {label(ZONES, end['exposure.wbv_zone'])}",
@@ -128,6 +147,13 @@ def daily_verdict(res: Result, daily_hours: float) -> str:
         f"    riding time a day to the action value {hours(end['exposure.hav_time_to_action'])}"
         f", to the limit value {hours(end['exposure.hav_time_to_limit'])}",
     ])
+
+
+def durations_note(res: Result, daily_hours: float) -> str:
+    """Why the verdicts may seem to disagree: each answers for its own duration."""
+    t = float(res["time"][-1])
+    return (f"each verdict for its own duration: comfort for the ride as it is, health for "
+            f"{t:.1f} s of exposure, the daily values for {daily_hours:.2f} h a day")
 
 
 def write_csv(res: Result, path: Path) -> None:
@@ -171,6 +197,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     plot(res, args.out / "ride.png", args.speed_kmh)
     print(verdict(res, args.speed_kmh))
     print(daily_verdict(res, args.daily_hours))
+    print(durations_note(res, args.daily_hours))
     print(f"wrote {args.out / 'ride.csv'} and {args.out / 'ride.png'}")
     return 0
 

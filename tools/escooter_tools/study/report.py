@@ -745,9 +745,12 @@ def section_other() -> list[str]:
             "- Small angles about static equilibrium; the paper's Simscape model is a full "
             "multibody model with a translational joint between the wheels.",
             "- The ISO 2631-1 health guidance is for seated people; like the paper, it is "
-            "applied at the feet of the standing rider. Exposure = the ride's duration.",
+            "applied at the feet of the standing rider. The Annex B caution zone is taken for "
+            "an exposure of the ride's own duration (1 km: 144 s at 25 km/h to 720 s at "
+            "5 km/h), extrapolating guidance meant for 4-8 h.",
             "- Comfort categories use ISO 2631-1 Annex C's overlapping bands, highest band "
-            "reached.", ""]
+            "reached, on the ride's own r.m.s. (no duration assumed); the daily exposure of "
+            "section 5 (Directive 2002/44/EC) assumes its own daily riding time.", ""]
 
 
 def summary(ctx: Context) -> list[str]:

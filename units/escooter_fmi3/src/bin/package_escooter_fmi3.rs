@@ -7,7 +7,7 @@
 use std::fs;
 use std::path::Path;
 
-use escooter::fmi2::documentation::variables_html;
+use escooter::fmi2::documentation::{fill, Archive};
 use escooter::fmi2::model_description::MODEL_IDENTIFIER;
 use escooter::fmi3::scooter::model_description;
 use escooter::packaging::{self, Folder};
@@ -27,7 +27,7 @@ fn main() {
                 dir: Path::new(dir),
                 prefix: "",
             }],
-            &|text| text.replace("<!-- VARIABLES -->", &variables_html()),
+            &|text| fill(Archive::Fmi3, &text),
         ),
         _ => {
             eprintln!("usage: package_escooter_fmi3 model-description <out.xml> | pack <lib.so> <static dir> <out.fmu>");
