@@ -24,7 +24,9 @@ fn comfort_index(phi0: f64, seed: u64, comm: Option<f64>) -> f64 {
     };
     let mut sim = Simulator::new(&p, inputs, 0.0).unwrap();
     match comm {
-        None => sim.advance(SECONDS).unwrap(),
+        None => {
+            sim.advance(SECONDS).unwrap();
+        }
         Some(dt) => {
             let n = (SECONDS / dt).round() as u64;
             for k in 1..=n {
