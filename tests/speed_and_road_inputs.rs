@@ -205,7 +205,8 @@ fn a_jump_of_speed_is_felt_at_a_max_and_logged() {
         f.initialise();
         ride(f.as_ref(), 0.0, 1.0, 0.01, fmi2OK);
         assert_eq!(f.set("speed", 6.94), fmi2OK);
-        assert_eq!(f.step(1.0, 0.01), fmi2Warning, "{}", f.dialect());
+        // Logged as a warning; the step itself is OK (fmusim stops at a Warning status).
+        assert_eq!(f.step(1.0, 0.01), fmi2OK, "{}", f.dialect());
         assert_eq!(f.get("vehicle.a_x"), 10.0, "felt at the default bound");
         let w = warnings(f.as_ref());
         assert_eq!(w.len(), 1, "{w:?}");
@@ -279,7 +280,7 @@ fn vehicle_a_max_is_the_bound() {
         assert!((a + 50.0).abs() < 1e-9, "a_x {a}");
         // Just above the bound: clipped.
         assert_eq!(f.set("speed", v - 0.5 - 1.01), fmi2OK);
-        assert_eq!(f.step(0.51, 0.01), fmi2Warning);
+        assert_eq!(f.step(0.51, 0.01), fmi2OK);
         assert_eq!(f.get("vehicle.a_x"), -100.0);
         assert!(warnings(f.as_ref())[0].contains("101"));
     }

@@ -4,7 +4,7 @@
 use std::any::Any;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::ffi::{fmi2Component, fmi2Error, fmi2OK, fmi2Status};
+use super::ffi::{fmi2Component, fmi2Error, fmi2OK, fmi2Status, fmi2Warning};
 use super::slave::{CallResult, Failure, Instance, Slave, INSTANCE_MAGIC};
 use super::state_machine::{allowed_in, mask, Call};
 
@@ -56,7 +56,12 @@ pub unsafe fn with_instance<M: Slave, F: FnOnce(&mut Instance<M>) -> CallResult>
     }
     let result = catch_unwind(AssertUnwindSafe(|| body(&mut *inst)));
     match result {
-        Ok(Ok(status)) => status,
+        Ok(Ok(status)) => {
+            for w in inst.model.take_warnings() {
+                inst.logger.log(fmi2Warning, &format!("{function}: {w}"));
+            }
+            status
+        }
         Ok(Err(Failure { status, message })) => {
             inst.logger.log(status, &format!("{function}: {message}"));
             status

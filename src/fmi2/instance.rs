@@ -54,6 +54,8 @@ pub struct Scooter {
     /// The Model Exchange ride, once built (initialisation mode onwards); Model Exchange
     /// saves no FMU states, so it is not part of the [`Snapshot`].
     ride: Option<ContinuousRide>,
+    /// Warnings of the last call, for the guard to log ([`Slave::take_warnings`]).
+    warnings: Vec<String>,
 }
 
 /// Which parts of the held outputs are up to date.
@@ -343,10 +345,10 @@ impl Scooter {
         let jump = sim.advance(step).map_err(Failure::error)?;
         let a_max = sim.params().vehicle_a_max;
         self.fresh = Fresh::NONE;
-        match jump {
-            None => Ok(fmi2OK),
-            Some(j) => Err(Failure::warning(speed_jump_message(&j, a_max))),
+        if let Some(j) = jump {
+            self.warnings.push(speed_jump_message(&j, a_max));
         }
+        Ok(fmi2OK)
     }
 }
 
@@ -366,6 +368,7 @@ impl Slave for Scooter {
             fresh: Fresh::NONE,
             interface: Interface::CoSimulation,
             ride: None,
+            warnings: Vec::new(),
         }
     }
 
@@ -395,6 +398,10 @@ impl Slave for Scooter {
 
     fn poison(&mut self) {
         self.fresh = Fresh::NONE;
+    }
+
+    fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
     }
 
     fn get(&mut self, kind: Kind, vr: u32) -> Result<Value, Failure> {

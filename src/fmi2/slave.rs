@@ -4,13 +4,13 @@
 use std::ffi::CStr;
 use std::path::{Path, PathBuf};
 
-use super::ffi::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status, fmi2Warning};
+use super::ffi::{fmi2Discard, fmi2Error, fmi2OK, fmi2Status};
 use super::logging::Logger;
 use super::me::Exchange;
 use super::state_machine::{Interface, State};
 use super::value::{Kind, Type, Value};
 
-/// A refused or failed call, or one that warns: the status to return and why.
+/// A refused or failed call: the status to return and why.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Failure {
     /// fmi2Discard or fmi2Error.
@@ -24,13 +24,6 @@ impl Failure {
     pub fn error(message: impl Into<String>) -> Self {
         Failure {
             status: fmi2Error,
-            message: message.into(),
-        }
-    }
-    /// A call that did what was asked, with something the master should know.
-    pub fn warning(message: impl Into<String>) -> Self {
-        Failure {
-            status: fmi2Warning,
             message: message.into(),
         }
     }
@@ -85,6 +78,12 @@ pub trait Slave: Sized + 'static {
     fn reset(&mut self);
     /// Drops whatever a caught panic may have left half-updated.
     fn poison(&mut self) {}
+    /// What the last call found worth a warning although it did what was asked: logged under
+    /// logStatusWarning by the guard, the call still returning its own status (a master that
+    /// stops at a Warning status, as fmusim does, rides on).
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
 
     /// Reads one Real, Integer or Boolean variable.
     fn get(&mut self, kind: Kind, vr: u32) -> Result<Value, Failure>;

@@ -6,7 +6,7 @@
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::dialect::in_fmi3_terms;
-use super::ffi::{fmi3Error, fmi3Instance, fmi3Status};
+use super::ffi::{fmi3Error, fmi3Instance, fmi3Status, fmi3Warning};
 use super::state_machine::{allowed_in, interface_name, mask, name, Call};
 use crate::fmi2::guard::{instance, panic_message};
 use crate::fmi2::slave::{CallResult, Failure, Instance, Slave};
@@ -44,7 +44,13 @@ pub unsafe fn with_instance<M: Slave, F: FnOnce(&mut Instance<M>) -> CallResult>
         return fmi3Error;
     }
     match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
-        Ok(Ok(status)) => status,
+        Ok(Ok(status)) => {
+            for w in inst.model.take_warnings() {
+                inst.logger
+                    .log(fmi3Warning, &format!("{function}: {}", in_fmi3_terms(&w)));
+            }
+            status
+        }
         Ok(Err(Failure { status, message })) => {
             let message = in_fmi3_terms(&message);
             inst.logger.log(status, &format!("{function}: {message}"));

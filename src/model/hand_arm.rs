@@ -309,6 +309,11 @@ impl HandChain {
         } else {
             (len / chain.step * TICKS + 0.5) as u64
         };
+        if key == 0 {
+            // Shorter than step lengths resolve (a contact change at the very start of a
+            // located cell): nothing to add, and no discretisation of a zero length.
+            return;
+        }
         if self.accel_steps.len() >= CACHE && !self.accel_steps.contains_key(&(mode, key)) {
             self.accel_steps.clear();
         }

@@ -120,7 +120,7 @@ fn no_variable(_: State) -> Expect {
     error("this FMU has no")
 }
 fn not_string(_: State) -> Expect {
-    error("not String")
+    error("not a String")
 }
 /// Setting a fixed parameter is only legal until the end of initialisation.
 fn fixed(state: State) -> Expect {

@@ -227,9 +227,9 @@ pub fn cases() -> Vec<ArgCase> {
         row!("fmi2SetupExperiment", Instantiated, "tolerance NaN is ignored", OK, |_, s| fmi2SetupExperiment(s.c, 1, f64::NAN, 0.0, 0, f64::NAN)),
         // fmi2ExitInitializationMode
         row!("fmi2ExitInitializationMode", InitializationMode, "inconsistent parameters", error("omega"), |_, s| { assert_eq!(s.set_real("road.omega_min", 10.0), fmi2OK); assert_eq!(s.set_real("road.omega_max", 1.0), fmi2OK); fmi2ExitInitializationMode(s.c) }),
-        // Each mass is valid alone; together their mass matrix underflows. Whether the model
-        // refuses it or panics, the master gets fmi2Error with a reason and can reset.
-        row!("fmi2ExitInitializationMode", InitializationMode, "tiny masses", error(""), |_, s| { for m in ["frame.mass", "rider.mass", "tire.mass", "body.I_pitch"] { assert_eq!(s.set_real(m, 1e-200), fmi2OK); } fmi2ExitInitializationMode(s.c) }),
+        // A mass below its min (masses small enough for the mass matrix to underflow) is
+        // refused when it is set.
+        row!("fmi2SetReal", InitializationMode, "a tiny mass", discard("frame.mass = 1.000e-200 refused"), |_, s| fmi2SetReal(s.c, &vr("frame.mass"), 1, &1e-200)),
         // fmi2GetReal / Integer / Boolean / String
         row!("fmi2GetReal", StepComplete, "vr NULL, nvr 1", error("NULL"), |_, s| fmi2GetReal(s.c, std::ptr::null(), 1, &mut 0.0)),
         row!("fmi2GetReal", StepComplete, "value NULL, nvr 1", error("NULL"), |_, s| fmi2GetReal(s.c, &vr("speed"), 1, std::ptr::null_mut())),
@@ -294,8 +294,8 @@ pub fn cases() -> Vec<ArgCase> {
         // fmi2SetRealInputDerivatives
         row!("fmi2SetRealInputDerivatives", StepComplete, "order 2", error("order"), |_, s| fmi2SetRealInputDerivatives(s.c, &vr("speed"), 1, &2, &1.0)),
         row!("fmi2SetRealInputDerivatives", StepComplete, "order 0", error("order"), |_, s| fmi2SetRealInputDerivatives(s.c, &vr("speed"), 1, &0, &1.0)),
-        row!("fmi2SetRealInputDerivatives", StepComplete, "derivative NaN", discard("not finite"), |_, s| fmi2SetRealInputDerivatives(s.c, &vr("road_height"), 1, &1, &f64::NAN)),
-        row!("fmi2SetRealInputDerivatives", StepComplete, "derivative -inf", discard("not finite"), |_, s| fmi2SetRealInputDerivatives(s.c, &vr("speed"), 1, &1, &f64::NEG_INFINITY)),
+        row!("fmi2SetRealInputDerivatives", StepComplete, "derivative NaN", discard("refused: must be in [-100, 100]"), |_, s| fmi2SetRealInputDerivatives(s.c, &vr("road_height"), 1, &1, &f64::NAN)),
+        row!("fmi2SetRealInputDerivatives", StepComplete, "derivative -inf", discard("refused: must be in [-100, 100]"), |_, s| fmi2SetRealInputDerivatives(s.c, &vr("speed"), 1, &1, &f64::NEG_INFINITY)),
         row!("fmi2SetRealInputDerivatives", StepComplete, "a parameter", error("not an input"), |_, s| fmi2SetRealInputDerivatives(s.c, &vr("tire.k"), 1, &1, &1.0)),
         row!("fmi2SetRealInputDerivatives", StepComplete, "unknown vr", error("9999"), |_, s| fmi2SetRealInputDerivatives(s.c, &9999, 1, &1, &1.0)),
         row!("fmi2SetRealInputDerivatives", StepComplete, "order NULL", error("NULL"), |_, s| fmi2SetRealInputDerivatives(s.c, &vr("speed"), 1, std::ptr::null(), &1.0)),
