@@ -78,6 +78,12 @@ pub trait Slave: Sized + 'static {
     fn reset(&mut self);
     /// Drops whatever a caught panic may have left half-updated.
     fn poison(&mut self) {}
+    /// What the last call found worth a warning although it did what was asked: logged under
+    /// logStatusWarning by the guard, the call still returning its own status (a master that
+    /// stops at a Warning status, as fmusim does, rides on).
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
 
     /// Reads one Real, Integer or Boolean variable.
     fn get(&mut self, kind: Kind, vr: u32) -> Result<Value, Failure>;

@@ -17,7 +17,8 @@ use crate::model::outputs::{ChannelStats, HandsIso, RideState};
 use crate::model::plant::Plant;
 use crate::model::road::RoadProfile;
 use crate::model::road_record::RoadRecord;
-use crate::model::simulator::{check_inputs, Inputs, MTVV_WINDOW};
+use crate::model::simulator::{check_inputs, Inputs, SpeedJump, MTVV_WINDOW};
+use crate::model::vehicle_accel::limited;
 use crate::model::Params;
 
 /// A ride whose continuous state the master integrates.
@@ -57,6 +58,8 @@ pub struct EventUpdate {
     pub restart: bool,
     /// Time of the next tick of the sample clock.
     pub next_time_event: f64,
+    /// A change of speed since the last tick faster than `vehicle.a_max`.
+    pub speed_jump: Option<SpeedJump>,
 }
 
 impl ContinuousRide {
@@ -281,30 +284,37 @@ impl ContinuousRide {
             ticked = true;
         }
         let mut accel_changed = false;
+        let mut speed_jump = None;
         if ticked {
-            let accel = self.accel_since_tick();
+            let (accel, jump) = self.accel_since_tick();
             accel_changed = accel != self.accel;
             self.accel = accel;
+            speed_jump = jump;
         }
         EventUpdate {
             restart: restart || accel_changed,
             next_time_event: self.clock.next(),
+            speed_jump,
         }
     }
 
     /// The acceleration from the last tick on: the speed's change since then over the time
-    /// since then.
-    fn accel_since_tick(&mut self) -> f64 {
+    /// since then, felt up to `vehicle.a_max` (as in Co-Simulation), and the change if it
+    /// was faster.
+    fn accel_since_tick(&mut self) -> (f64, Option<SpeedJump>) {
         let elapsed = self.elapsed();
         let dt = elapsed - self.tick_elapsed;
         let dv = self.inputs.speed - self.speed_at_tick;
+        let felt = limited(dv, dt, self.plant.params.vehicle_a_max);
+        let jump = felt.excess.map(|implied| SpeedJump {
+            time: self.start_time + self.tick_elapsed,
+            step: dt,
+            dv,
+            implied,
+        });
         self.speed_at_tick = self.inputs.speed;
         self.tick_elapsed = elapsed;
-        if dt > 0.0 {
-            dv / dt
-        } else {
-            0.0
-        }
+        (felt.accel, jump)
     }
 
     /// Chooses the contact mode at an event; true if it changed.
