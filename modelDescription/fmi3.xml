@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{43bad549-32a1-2d55-df16-aa1ddfaffb46}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{9f8feaad-00f4-cd9d-f653-66ddf241e5da}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -80,8 +80,8 @@
     <Float64Type name="rad (deg)" unit="rad" displayUnit="deg"/>
     <Float64Type name="N/m" unit="N/m"/>
     <Float64Type name="N.s/m" unit="N.s/m"/>
-    <Float64Type name="1" unit="1"/>
     <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="1" unit="1"/>
     <Float64Type name="m3" unit="m3"/>
     <Float64Type name="rad/m" unit="rad/m"/>
     <Float64Type name="m/s1.75" unit="m/s1.75"/>
@@ -116,48 +116,50 @@
   <DefaultExperiment startTime="0" stopTime="180" stepSize="0.01"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
-    <Float64 name="road_height" valueReference="1" description="External road elevation under the front wheel, added to the built-in road" causality="input" variability="continuous" declaredType="m" start="0.0"/>
-    <Float64 name="speed" valueReference="2" description="Forward speed" causality="input" variability="continuous" declaredType="m/s (km/h)" min="0" start="5.555555555555555"/>
-    <Float64 name="frame.mass" valueReference="100" description="Scooter frame mass" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="10.741"/>
-    <Float64 name="rider.mass" valueReference="101" description="Standing rider mass (rigid with the frame)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="71.0"/>
-    <Float64 name="tire.mass" valueReference="102" description="Mass of each wheel (point mass)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="1.0"/>
-    <Float64 name="geometry.wheelbase" valueReference="103" description="Distance between the wheel centres" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="1.083"/>
-    <Float64 name="body.x_cg" valueReference="104" description="Longitudinal position of the main body&apos;s centre of gravity (x forward, origin midway between the wheels)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0198"/>
-    <Float64 name="body.z_cg" valueReference="105" description="Height of the main body&apos;s centre of gravity" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.6726"/>
-    <Float64 name="body.I_pitch" valueReference="106" description="Pitch inertia of frame + rider about their common centre of gravity (project estimate)" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" min="0" start="17.2"/>
+    <Float64 name="road_height" valueReference="1" description="External road elevation under the front wheel, added to the built-in road" causality="input" variability="continuous" declaredType="m" min="-10.0" max="10.0" start="0.0"/>
+    <Float64 name="speed" valueReference="2" description="Forward speed" causality="input" variability="continuous" declaredType="m/s (km/h)" min="0" max="40.0" start="5.555555555555555"/>
+    <Float64 name="frame.mass" valueReference="100" description="Scooter frame mass" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0.1" max="500.0" start="10.741"/>
+    <Float64 name="rider.mass" valueReference="101" description="Standing rider mass (rigid with the frame)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0.1" max="500.0" start="71.0"/>
+    <Float64 name="tire.mass" valueReference="102" description="Mass of each wheel (point mass)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0.01" max="50.0" start="1.0"/>
+    <Float64 name="geometry.wheelbase" valueReference="103" description="Distance between the wheel centres" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0.2" max="5.0" start="1.083"/>
+    <Float64 name="body.x_cg" valueReference="104" description="Longitudinal position of the main body&apos;s centre of gravity (x forward, origin midway between the wheels)" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="-2.5" max="2.5" start="0.0198"/>
+    <Float64 name="body.z_cg" valueReference="105" description="Height of the main body&apos;s centre of gravity" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="-1.0" max="3.0" start="0.6726"/>
+    <Float64 name="body.I_pitch" valueReference="106" description="Pitch inertia of frame + rider about their common centre of gravity (project estimate)" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" min="0.001" max="10000.0" start="17.2"/>
     <Float64 name="fork.alpha0" valueReference="107" description="Steering column angle from vertical (project estimate)" causality="parameter" variability="fixed" initial="exact" declaredType="rad (deg)" min="-1.5" max="1.5" start="0.2617993877991494"/>
-    <Float64 name="tire.k" valueReference="108" description="Tyre-road contact stiffness" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" min="0" start="130000.0"/>
-    <Float64 name="tire.d" valueReference="109" description="Tyre-road contact damping" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" min="0" start="100.0"/>
-    <Float64 name="tire.radius" valueReference="140" description="Tyre outer radius: wheel centre height above the road, arm of braking and accelerating forces (pneumatic tyre of the paper, 25 cm diameter)" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="0.125"/>
+    <Float64 name="tire.k" valueReference="108" description="Tyre-road contact stiffness" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" min="10.0" max="100000000.0" start="130000.0"/>
+    <Float64 name="tire.d" valueReference="109" description="Tyre-road contact damping" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" min="0" max="100000.0" start="100.0"/>
+    <Float64 name="tire.radius" valueReference="140" description="Tyre outer radius: wheel centre height above the road, arm of braking and accelerating forces (pneumatic tyre of the paper, 25 cm diameter)" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0.01" max="1.0" start="0.125"/>
+    <Float64 name="vehicle.a_max" valueReference="141" description="Bound of the vehicle acceleration the rider feels: a faster change of speed is felt at this bound, the rest taken as an unfelt jump (logged as a warning)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0.1" max="100.0" start="10.0"/>
     <Boolean name="tire.liftoff" valueReference="110" description="Tyres may leave the road (force max(0, F_c)); false = the paper&apos;s linear model" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Float64 name="suspension.k" valueReference="111" description="Front suspension stiffness" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" min="0" start="240000.0"/>
-    <Float64 name="suspension.zeta" valueReference="112" description="Front suspension damping ratio (paper eq. 11)" causality="parameter" variability="fixed" initial="exact" declaredType="1" min="0" start="0.25"/>
-    <Float64 name="feet.x" valueReference="113" description="Feet point, longitudinal position (deck top)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0"/>
-    <Float64 name="feet.z" valueReference="114" description="Feet point, height (deck top)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.025"/>
-    <Float64 name="seat.x" valueReference="115" description="Seat point, longitudinal position" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="-0.25"/>
-    <Float64 name="seat.z" valueReference="116" description="Seat point, height" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.6"/>
-    <Float64 name="hands.x" valueReference="117" description="Handlebar point, longitudinal position" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.45"/>
-    <Float64 name="hands.z" valueReference="118" description="Handlebar point, height" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="1.194"/>
-    <Float64 name="g" valueReference="119" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="9.81"/>
-    <Float64 name="road.phi0" valueReference="120" description="ISO 8608 road PSD Phi(Omega0) at Omega0 = 1 rad/m (AB 2e-6, BC 8e-6, CD 32e-6, DE 128e-6, EF 512e-6); 0 = flat built-in road" causality="parameter" variability="fixed" initial="exact" declaredType="m3" min="0" start="2e-6"/>
-    <Int32 name="road.seed" valueReference="121" description="Seed of the road phases (ChaCha20): the same seed gives the same road everywhere" causality="parameter" variability="fixed" initial="exact" min="0" start="1"/>
+    <Float64 name="suspension.k" valueReference="111" description="Front suspension stiffness" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" min="1.0" max="100000000.0" start="240000.0"/>
+    <Float64 name="suspension.zeta" valueReference="112" description="Front suspension damping ratio (paper eq. 11)" causality="parameter" variability="fixed" initial="exact" declaredType="1" min="0" max="10.0" start="0.25"/>
+    <Float64 name="feet.x" valueReference="113" description="Feet point, longitudinal position (deck top)" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="-5.0" max="5.0" start="0.0"/>
+    <Float64 name="feet.z" valueReference="114" description="Feet point, height (deck top)" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="-5.0" max="5.0" start="0.025"/>
+    <Float64 name="seat.x" valueReference="115" description="Seat point, longitudinal position" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="-5.0" max="5.0" start="-0.25"/>
+    <Float64 name="seat.z" valueReference="116" description="Seat point, height" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="-5.0" max="5.0" start="0.6"/>
+    <Float64 name="hands.x" valueReference="117" description="Handlebar point, longitudinal position" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="-5.0" max="5.0" start="0.45"/>
+    <Float64 name="hands.z" valueReference="118" description="Handlebar point, height" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="-5.0" max="5.0" start="1.194"/>
+    <Float64 name="g" valueReference="119" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" max="50.0" start="9.81"/>
+    <Float64 name="road.phi0" valueReference="120" description="ISO 8608 road PSD Phi(Omega0) at Omega0 = 1 rad/m (AB 2e-6, BC 8e-6, CD 32e-6, DE 128e-6, EF 512e-6); 0 = flat built-in road" causality="parameter" variability="fixed" initial="exact" declaredType="m3" min="0" max="0.1" start="2e-6"/>
+    <Int32 name="road.seed" valueReference="121" description="Seed of the road phases (ChaCha20): the same seed gives the same road everywhere" causality="parameter" variability="fixed" initial="exact" min="0" max="2147483647" start="1"/>
     <Enumeration name="road.amplitude" valueReference="122" description="Amplitude convention: 1 = iso A_i = sqrt(2 Phi dOmega); 2 = paper eq. 18 A_i = sqrt(Phi dOmega/pi)" causality="parameter" variability="fixed" initial="exact" declaredType="AmplitudeConvention" start="1"/>
-    <Float64 name="road.length" valueReference="123" description="Road period: harmonics on the grid dOmega = 2 pi/length" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="1000.0"/>
-    <Float64 name="road.omega_min" valueReference="124" description="Lowest angular spatial frequency of the road" causality="parameter" variability="fixed" initial="exact" declaredType="rad/m" min="0" start="0.06283185307179587"/>
-    <Float64 name="road.omega_max" valueReference="125" description="Highest angular spatial frequency of the road" causality="parameter" variability="fixed" initial="exact" declaredType="rad/m" min="0" start="18.84955592153876"/>
-    <Float64 name="road.waviness" valueReference="126" description="ISO 8608 waviness w in Phi = phi0 (Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact" declaredType="1" start="2.0"/>
-    <Float64 name="health.exposure" valueReference="127" description="Exposure duration for the health zone; 0 = the elapsed ride time" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="0.0"/>
-    <Float64 name="health.lower_8h" valueReference="128" description="Lower bound of the ISO 2631-1 Annex B caution zone for 8 h" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="0.45"/>
-    <Float64 name="health.upper_8h" valueReference="129" description="Upper bound of the ISO 2631-1 Annex B caution zone for 8 h" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="0.9"/>
+    <Float64 name="road.length" valueReference="123" description="Road period: harmonics on the grid dOmega = 2 pi/length" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0.01" max="1000000000.0" start="1000.0"/>
+    <Float64 name="road.omega_min" valueReference="124" description="Lowest angular spatial frequency of the road" causality="parameter" variability="fixed" initial="exact" declaredType="rad/m" min="1e-6" max="1000.0" start="0.06283185307179587"/>
+    <Float64 name="road.omega_max" valueReference="125" description="Highest angular spatial frequency of the road" causality="parameter" variability="fixed" initial="exact" declaredType="rad/m" min="1e-6" max="1000.0" start="18.84955592153876"/>
+    <Float64 name="road.waviness" valueReference="126" description="ISO 8608 waviness w in Phi = phi0 (Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact" declaredType="1" min="0" max="10.0" start="2.0"/>
+    <Float64 name="health.exposure" valueReference="127" description="Exposure duration for the health zone; 0 = the elapsed ride time" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" max="1000000.0" start="0.0"/>
+    <Float64 name="health.lower_8h" valueReference="128" description="Lower bound of the ISO 2631-1 Annex B caution zone for 8 h" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0.001" max="100.0" start="0.45"/>
+    <Float64 name="health.upper_8h" valueReference="129" description="Upper bound of the ISO 2631-1 Annex B caution zone for 8 h" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0.001" max="100.0" start="0.9"/>
     <Enumeration name="health.equation" valueReference="130" description="Caution zone scaling with exposure: 1 = eq. B.1 (T^-1/2), 2 = eq. B.2 (T^-1/4)" causality="parameter" variability="fixed" initial="exact" declaredType="HealthEquation" start="1"/>
     <Float64 name="solver.step" valueReference="131" description="Fixed internal time step, aligned to absolute time; must divide 1 s" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="1e-5" max="0.01" start="0.002"/>
-    <Float64 name="exposure.daily" valueReference="132" description="Riding time per day for the daily exposure (default 2 h)" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="7200.0"/>
-    <Float64 name="exposure.wbv_a8_action" valueReference="133" description="Whole-body exposure action value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="0.5"/>
-    <Float64 name="exposure.wbv_a8_limit" valueReference="134" description="Whole-body exposure limit value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="1.15"/>
-    <Float64 name="exposure.wbv_vdv_action" valueReference="135" description="Whole-body exposure action value VDV (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s1.75" min="0" start="9.1"/>
-    <Float64 name="exposure.wbv_vdv_limit" valueReference="136" description="Whole-body exposure limit value VDV (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s1.75" min="0" start="21.0"/>
-    <Float64 name="exposure.hav_action" valueReference="137" description="Hand-arm exposure action value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="2.5"/>
-    <Float64 name="exposure.hav_limit" valueReference="138" description="Hand-arm exposure limit value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="5.0"/>
+    <Float64 name="solver.sample_period" valueReference="139" description="Model Exchange: period of the sample clock (time events at which the hand-arm chain and the vehicle acceleration are updated); 0 for the longest halving of solver.step on which forward Euler is stable (0.5 ms with the defaults); longer periods cost implicit masters that restart at every event less" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" max="0.01" start="0.0"/>
+    <Float64 name="exposure.daily" valueReference="132" description="Riding time per day for the daily exposure (default 2 h)" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" max="86400.0" start="7200.0"/>
+    <Float64 name="exposure.wbv_a8_action" valueReference="133" description="Whole-body exposure action value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0.001" max="1000.0" start="0.5"/>
+    <Float64 name="exposure.wbv_a8_limit" valueReference="134" description="Whole-body exposure limit value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0.001" max="1000.0" start="1.15"/>
+    <Float64 name="exposure.wbv_vdv_action" valueReference="135" description="Whole-body exposure action value VDV (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s1.75" min="0.001" max="1000.0" start="9.1"/>
+    <Float64 name="exposure.wbv_vdv_limit" valueReference="136" description="Whole-body exposure limit value VDV (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s1.75" min="0.001" max="1000.0" start="21.0"/>
+    <Float64 name="exposure.hav_action" valueReference="137" description="Hand-arm exposure action value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0.001" max="1000.0" start="2.5"/>
+    <Float64 name="exposure.hav_limit" valueReference="138" description="Hand-arm exposure limit value A(8) (Directive 2002/44/EC)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0.001" max="1000.0" start="5.0"/>
     <Float64 name="suspension.d" valueReference="300" description="Front suspension damping 2 zeta sqrt(k M/2) (paper eq. 11)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/m"/>
     <Float64 name="body.mass" valueReference="301" description="Main body mass, frame + rider" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="kg"/>
     <Float64 name="feet.a_z" valueReference="500" description="Vertical acceleration at the feet (unweighted)" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
@@ -254,6 +256,12 @@
     <Float64 name="feet.awx_int4" valueReference="641" description="Integral of feet.awx^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
     <Float64 name="seat.awz_int4" valueReference="642" description="Integral of seat.awz^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
     <Float64 name="seat.awx_int4" valueReference="643" description="Integral of seat.awx^4 since the start (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m4/s7"/>
+    <Float64 name="filter.wd_accel[1]" valueReference="660" description="Wd filter of the vehicle acceleration, state 1 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[2]" valueReference="661" description="Wd filter of the vehicle acceleration, state 2 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[3]" valueReference="662" description="Wd filter of the vehicle acceleration, state 3 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[4]" valueReference="663" description="Wd filter of the vehicle acceleration, state 4 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[5]" valueReference="664" description="Wd filter of the vehicle acceleration, state 5 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="filter.wd_accel[6]" valueReference="665" description="Wd filter of the vehicle acceleration, state 6 (a continuous state of Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2"/>
     <Float64 name="tire.front_indicator" valueReference="650" description="Event indicator of the front tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated" declaredType="N"/>
     <Float64 name="tire.rear_indicator" valueReference="651" description="Event indicator of the rear tyre in Model Exchange: its linear contact force (negative off the road) with tire.liftoff, its static preload without" causality="local" variability="continuous" initial="calculated" declaredType="N"/>
     <Float64 name="der(body.z)" valueReference="700" description="Time derivative of body.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="560"/>
@@ -293,6 +301,12 @@
     <Float64 name="der(seat.awz_int4)" valueReference="734" description="Time derivative of seat.awz_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8" derivative="642"/>
     <Float64 name="der(seat.awx_int4)" valueReference="735" description="Time derivative of seat.awx_int4" causality="local" variability="continuous" initial="calculated" declaredType="m4/s8" derivative="643"/>
     <Float64 name="der(distance)" valueReference="736" description="Time derivative of distance" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="572"/>
+    <Float64 name="der(filter.wd_accel[1])" valueReference="737" description="Time derivative of filter.wd_accel[1]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="660"/>
+    <Float64 name="der(filter.wd_accel[2])" valueReference="738" description="Time derivative of filter.wd_accel[2]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="661"/>
+    <Float64 name="der(filter.wd_accel[3])" valueReference="739" description="Time derivative of filter.wd_accel[3]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="662"/>
+    <Float64 name="der(filter.wd_accel[4])" valueReference="740" description="Time derivative of filter.wd_accel[4]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="663"/>
+    <Float64 name="der(filter.wd_accel[5])" valueReference="741" description="Time derivative of filter.wd_accel[5]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="664"/>
+    <Float64 name="der(filter.wd_accel[6])" valueReference="742" description="Time derivative of filter.wd_accel[6]" causality="local" variability="continuous" initial="calculated" declaredType="m/s3" derivative="665"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="500" dependencies="2 560 561 564 562 563 565 572"/>
@@ -301,34 +315,34 @@
     <Output valueReference="503" dependencies="2 560 561 564 562 563 565 572"/>
     <Output valueReference="504" dependencies="2 560 561 564 562 563 565 572"/>
     <Output valueReference="505" dependencies="2 560 561 564 562 563 565 572"/>
-    <Output valueReference="510" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="511" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="512" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="513" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="514" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="515" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="516" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="517" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="518" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="519" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="520" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="530" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="531" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="532" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="533" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="534" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="535" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="536" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="537" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="538" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="539" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="540" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="550" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="551" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="552" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="553" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="554" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
-    <Output valueReference="555" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643"/>
+    <Output valueReference="510" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="511" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="512" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="513" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="514" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="515" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="516" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="517" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="518" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="519" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="520" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="530" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="531" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="532" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="533" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="534" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="535" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="536" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="537" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="538" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="539" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="540" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="550" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="551" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="552" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="553" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="554" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
+    <Output valueReference="555" dependencies="600 601 602 603 604 605 606 607 610 611 612 613 614 615 616 617 620 621 622 623 624 625 630 631 632 633 640 641 642 643 660 661 662 663 664 665"/>
     <Output valueReference="560" dependencies="560 561 564 562 563 565 572"/>
     <Output valueReference="561" dependencies="560 561 564 562 563 565 572"/>
     <Output valueReference="562" dependencies="560 561 564 562 563 565 572"/>
@@ -396,6 +410,12 @@
     <ContinuousStateDerivative valueReference="734"/>
     <ContinuousStateDerivative valueReference="735"/>
     <ContinuousStateDerivative valueReference="736"/>
+    <ContinuousStateDerivative valueReference="737"/>
+    <ContinuousStateDerivative valueReference="738"/>
+    <ContinuousStateDerivative valueReference="739"/>
+    <ContinuousStateDerivative valueReference="740"/>
+    <ContinuousStateDerivative valueReference="741"/>
+    <ContinuousStateDerivative valueReference="742"/>
     <InitialUnknown valueReference="300"/>
     <InitialUnknown valueReference="301"/>
     <InitialUnknown valueReference="500"/>
@@ -492,6 +512,12 @@
     <InitialUnknown valueReference="641"/>
     <InitialUnknown valueReference="642"/>
     <InitialUnknown valueReference="643"/>
+    <InitialUnknown valueReference="660"/>
+    <InitialUnknown valueReference="661"/>
+    <InitialUnknown valueReference="662"/>
+    <InitialUnknown valueReference="663"/>
+    <InitialUnknown valueReference="664"/>
+    <InitialUnknown valueReference="665"/>
     <InitialUnknown valueReference="700"/>
     <InitialUnknown valueReference="701"/>
     <InitialUnknown valueReference="702"/>
@@ -529,6 +555,12 @@
     <InitialUnknown valueReference="734"/>
     <InitialUnknown valueReference="735"/>
     <InitialUnknown valueReference="736"/>
+    <InitialUnknown valueReference="737"/>
+    <InitialUnknown valueReference="738"/>
+    <InitialUnknown valueReference="739"/>
+    <InitialUnknown valueReference="740"/>
+    <InitialUnknown valueReference="741"/>
+    <InitialUnknown valueReference="742"/>
     <EventIndicator valueReference="650"/>
     <EventIndicator valueReference="651"/>
   </ModelStructure>

@@ -111,6 +111,10 @@ fn header_and_capabilities() {
     assert_eq!(all[0].0, "fmiModelDescription");
     assert_eq!(root["fmiVersion"], "3.0");
     assert_eq!(root["instantiationToken"], token());
+    assert_eq!(
+        root["generationTool"],
+        concat!("escooter-fmu ", env!("CARGO_PKG_VERSION"))
+    );
     assert_ne!(token(), guid(), "a token of its own: the interfaces differ");
     let cs = &all
         .iter()
@@ -172,10 +176,10 @@ fn model_exchange_states_and_event_indicators() {
         assert_eq!(a3["derivative"], vr_of(index), "{}", a2["name"]);
         derivatives += 1;
     }
-    assert_eq!(derivatives, 37);
+    assert_eq!(derivatives, escooter::model::continuous::STATES);
     assert_eq!(
         v3.iter().filter(|v| v.1.contains_key("derivative")).count(),
-        37
+        escooter::model::continuous::STATES
     );
     let (xml2, xml3) = (fmi2_description(), model_description());
     let listed2: Vec<String> = elements(&xml2)

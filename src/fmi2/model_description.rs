@@ -5,7 +5,9 @@ use std::sync::OnceLock;
 use super::description::{self, ExchangeInfo, ModelInfo, ScalarVariable, Start};
 use super::value::Kind;
 use super::variables::{direct_dependencies, Access, Variable, STATE_VRS, UNITS, VARIABLES};
-use crate::model::continuous::{DISTANCE, EVENT_INDICATORS, INT2, PLANT_STATES, STATES};
+use crate::model::continuous::{
+    ACCEL_FILTER, DISTANCE, EVENT_INDICATORS, INT2, PLANT_STATES, STATES,
+};
 use crate::model::dynamics::MECH;
 use crate::model::outputs::Part;
 
@@ -19,6 +21,7 @@ pub const INFO: ModelInfo = ModelInfo {
     description: "E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front \
                   suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort \
                   and health evaluation",
+    generation_tool: concat!("escooter-fmu ", env!("CARGO_PKG_VERSION")),
     can_interpolate_inputs: true,
     default_experiment: ["0", "180", "0.01"],
     // the distance starts at 0 whatever the inputs: no initialization loop through a road unit
@@ -42,22 +45,24 @@ fn scalar(v: &Variable) -> ScalarVariable {
         description: v.description,
         dependencies: direct_dependencies(v)
             .map(|input| input.vr)
-            .chain(state_dependencies(v).map(|i| STATE_VRS[i]))
+            .chain(state_dependencies(v).into_iter().map(|i| STATE_VRS[i]))
             .collect(),
     }
 }
 
 /// The continuous states an output depends on (knowns of Model Exchange): the distance on
 /// itself, the rest of the motion on the mechanics and, through the road, the distance; the ISO
-/// results on the filters and the integrals.
-fn state_dependencies(v: &Variable) -> impl Iterator<Item = usize> {
+/// results on the filters and the integrals (the longitudinal channels on the filter of the
+/// vehicle acceleration too).
+fn state_dependencies(v: &Variable) -> Vec<usize> {
     match v.access {
-        _ if v.kind == Kind::Real && v.vr == STATE_VRS[DISTANCE] => {
-            (0..0).chain(DISTANCE..DISTANCE + 1)
-        }
-        Access::Output(Part::Motion, ..) => (0..MECH).chain(DISTANCE..DISTANCE + 1),
-        Access::Output(Part::Iso, ..) => (MECH..PLANT_STATES).chain(INT2..DISTANCE),
-        _ => (0..0).chain(0..0),
+        _ if v.kind == Kind::Real && v.vr == STATE_VRS[DISTANCE] => vec![DISTANCE],
+        Access::Output(Part::Motion, ..) => (0..MECH).chain(DISTANCE..DISTANCE + 1).collect(),
+        Access::Output(Part::Iso, ..) => (MECH..PLANT_STATES)
+            .chain(INT2..DISTANCE)
+            .chain(ACCEL_FILTER..STATES)
+            .collect(),
+        _ => Vec::new(),
     }
 }
 

@@ -164,6 +164,16 @@ impl ChainPlant {
         }
     }
 
+    /// The chain's continuous system in `mode` (mechanics, then the two `Wh` filters).
+    pub fn system(&self, mode: ContactMode) -> &LinearSystem {
+        &self.systems[mode.index()]
+    }
+
+    /// The chain's column of the vehicle acceleration (`x' = ... + ba a`).
+    pub fn accel_column(&self) -> &nalgebra::DVector<f64> {
+        &self.accel_column
+    }
+
     /// The chain's rows of a step of length `h` in `mode`.
     pub fn step(&self, mode: ContactMode, h: f64) -> HandStep {
         let s = &self.systems[mode.index()];
@@ -309,6 +319,11 @@ impl HandChain {
         } else {
             (len / chain.step * TICKS + 0.5) as u64
         };
+        if key == 0 {
+            // Shorter than step lengths resolve (a contact change at the very start of a
+            // located cell): nothing to add, and no discretisation of a zero length.
+            return;
+        }
         if self.accel_steps.len() >= CACHE && !self.accel_steps.contains_key(&(mode, key)) {
             self.accel_steps.clear();
         }

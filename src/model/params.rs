@@ -3,7 +3,7 @@
 
 use super::exposure::ExposureParams;
 use super::iso2631::HealthGuidance;
-use super::limits::{self, Limit};
+use super::limits::{self, Limit, Short};
 use super::road::RoadParams;
 
 /// A point of the main body, in the frame of `docs/model.md#frame` (x forward, z up, origin midway
@@ -66,6 +66,14 @@ pub struct Params {
     pub exposure: ExposureParams,
     /// Fixed internal time step [s], aligned to absolute time (default 2 ms).
     pub step: f64,
+    /// Period of Model Exchange's sample clock [s] (`docs/model.md#model-exchange`): 0 (the
+    /// default) for the longest halving of `step` on which forward Euler is stable, else
+    /// `step / 2^k` for `k` in 0..=10.
+    pub sample_period: f64,
+    /// Bound of the vehicle acceleration the rider feels [m/s2] (default 10, about 1 g): a
+    /// faster speed change is felt at this bound and the rest taken as an unfelt jump
+    /// (`docs/inputs.md#speed`).
+    pub vehicle_a_max: f64,
 }
 
 impl Default for Params {
@@ -94,6 +102,8 @@ impl Default for Params {
             health_exposure: 0.0,
             exposure: ExposureParams::default(),
             step: 2e-3,
+            sample_period: 0.0,
+            vehicle_a_max: 10.0,
         }
     }
 }
@@ -133,7 +143,7 @@ impl Params {
     }
 
     /// Every real parameter with its limit, in variable-table order.
-    pub fn limited(&self) -> [(Limit, f64); 29] {
+    pub fn limited(&self) -> [(Limit, f64); 30] {
         [
             (limits::FRAME_MASS, self.frame_mass),
             (limits::RIDER_MASS, self.rider_mass),
@@ -155,6 +165,7 @@ impl Params {
             (limits::HANDS_X, self.hands.x),
             (limits::HANDS_Z, self.hands.z),
             (limits::G, self.g),
+            (limits::VEHICLE_A_MAX, self.vehicle_a_max),
             (limits::HEALTH_EXPOSURE, self.health_exposure),
             (limits::STEP, self.step),
             (limits::EXPOSURE_DAILY, self.exposure.daily),
@@ -170,25 +181,27 @@ impl Params {
     /// Checks every parameter against its [`limits`] and their combinations; the message
     /// names the offending parameter.
     pub fn validate(&self) -> Result<(), String> {
-        let limited = self.limited();
-        for (limit, value) in limited {
+        for (limit, value) in self.limited() {
             limit.check(value)?;
-        }
-        for (limit, value) in limited {
-            limit.check_physical(value)?;
         }
         if self.x_cg.abs() >= self.wheelbase / 2.0 {
             return Err(format!(
                 "body.x_cg = {} must lie between the axles (|x_cg| < wheelbase/2 = {})",
-                self.x_cg,
-                self.wheelbase / 2.0
+                Short(self.x_cg),
+                Short(self.wheelbase / 2.0)
             ));
         }
         let periods = 1.0 / self.step;
         if (periods - periods.round()).abs() > 1e-6 {
             return Err(format!(
                 "solver.step = {} s must divide 1 s (for the 1 s MTVV window)",
-                self.step
+                Short(self.step)
+            ));
+        }
+        if self.sample_period != 0.0 && halvings(self.step, self.sample_period).is_none() {
+            return Err(format!(
+                "solver.sample_period = {:.3e} s must be 0 or solver.step / 2^k (k = 0..10)",
+                self.sample_period
             ));
         }
         self.road.validate()?;
@@ -196,4 +209,9 @@ impl Params {
         self.exposure.validate()?;
         Ok(())
     }
+}
+
+/// The `k` in `period = step / 2^k`, if there is one up to 10.
+pub fn halvings(step: f64, period: f64) -> Option<u32> {
+    (0..=10).find(|&k| (step / f64::from(1u32 << k) - period).abs() <= 1e-9 * period)
 }
