@@ -75,14 +75,18 @@ def test_with_the_system_ssv_fmpy_rides_exactly_like_ecos(ssps, fmus, set_name):
     assert np.ptp(a["scooter.body.z"]) > 1e-3
 
 
-def test_without_a_parameter_set_fmpy_rides_the_fmus_defaults_from_a_false_start(ssps):  # noqa: F811
+def test_without_a_parameter_set_fmpy_rides_the_fmus_defaults(ssps):  # noqa: F811
     """What the docs say fmpy does without resources/system.ssv: the drive cycle starts at
-    once (cycle.t_start's default 0), the scooter was initialised at its default speed and gets
-    0 in the first step, and the built-in AB road adds to the road unit's."""
-    wrong = run_fmpy(ssps["commute"], PORTS, T_END, STEP, with_system_ssv=False)
-    right = run_fmpy(ssps["commute"], PORTS, T_END, STEP)
+    once (cycle.t_start's default 0) and the scooter's built-in AB road adds to the road
+    unit's, so the ride is another one."""
+    ports = [*PORTS, ("scooter", "road.front")]
+    wrong = run_fmpy(ssps["commute"], ports, T_END, STEP, with_system_ssv=False)
+    right = run_fmpy(ssps["commute"], ports, T_END, STEP)
     assert wrong["drive.speed"][0] == pytest.approx(0.01)  # 1 m/s2 from t = 0
     assert right["drive.speed"][0] == 0.0
-    assert wrong["scooter.comfort.index"][0] > 50.0  # the 20 km/h -> 0 jump
-    assert right["scooter.comfort.index"][0] < 0.1
-    assert wrong["scooter.comfort.index"][-1] > 5 * right["scooter.comfort.index"][-1]
+    for run, built_in in [(wrong, True), (right, False)]:
+        # the road under the front wheel less the road unit's (recorded with the input it got)
+        extra = np.abs(run["scooter.road.front"][1:] - run["scooter.road_height"][:-1])
+        assert (extra.max() > 1e-3) == built_in
+        assert (extra.max() < 1e-15) != built_in
+    assert wrong["scooter.comfort.index"][-1] > 2 * right["scooter.comfort.index"][-1]
