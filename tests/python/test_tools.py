@@ -142,7 +142,8 @@ def test_the_verdicts_of_a_short_ride_say_which_duration_each_assumes(fmu, tmp_p
     assert "-> 5: extremely uncomfortable\n    ISO 2631-1 Annex C: the ride's own r.m.s." in printed
     assert ("-> 0: below the caution zone\n    ISO 2631-1 Annex B caution zone for 36.0 s of "
             "exposure (the ride's own length" in printed)
-    assert "every value for exposure.daily = 2.00 h a day of rides like this one (36.0 s)" in printed
+    assert ("every value for exposure.daily = 2.00 h a day of rides like this one (36.0 s)"
+            in printed)
     assert "-> 2: above the limit value" in printed
     assert ("each verdict for its own duration: comfort for the ride as it is, health for 36.0 s "
             "of exposure, the daily values for 2.00 h a day") in printed
