@@ -463,7 +463,7 @@ pub static VARIABLES: &[Variable] = &[
     state!("feet.awx_int4", 641, INT4 + 1, "m4/s7", "Integral of feet.awx^4 since the start"),
     state!("seat.awz_int4", 642, INT4 + 2, "m4/s7", "Integral of seat.awz^4 since the start"),
     state!("seat.awx_int4", 643, INT4 + 3, "m4/s7", "Integral of seat.awx^4 since the start"),
-    state!("filter.wd_accel[1]", 660, ACCEL_FILTER + 0, "m/s2", "Wd filter of the vehicle acceleration, state 1"),
+    state!("filter.wd_accel[1]", 660, ACCEL_FILTER, "m/s2", "Wd filter of the vehicle acceleration, state 1"),
     state!("filter.wd_accel[2]", 661, ACCEL_FILTER + 1, "m/s2", "Wd filter of the vehicle acceleration, state 2"),
     state!("filter.wd_accel[3]", 662, ACCEL_FILTER + 2, "m/s2", "Wd filter of the vehicle acceleration, state 3"),
     state!("filter.wd_accel[4]", 663, ACCEL_FILTER + 3, "m/s2", "Wd filter of the vehicle acceleration, state 4"),

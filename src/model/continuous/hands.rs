@@ -135,8 +135,8 @@ impl SampledHands {
         if len > 0.0 {
             self.step(plant, len, &road, accel);
             let now = self.channels();
-            for c in 0..CHANNELS {
-                self.int2[c] += 0.5 * (self.last[c] * self.last[c] + now[c] * now[c]) * len;
+            for ((int2, last), now) in self.int2.iter_mut().zip(self.last).zip(now) {
+                *int2 += 0.5 * (last * last + now * now) * len;
             }
             self.last = now;
         }
