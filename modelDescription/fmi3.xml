@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{9bc00645-02b4-be62-d9ce-43d1605e2f15}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="escooter" instantiationToken="{9f8feaad-00f4-cd9d-f653-66ddf241e5da}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="false" canSerializeFMUState="false" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -355,7 +355,7 @@
     <Output valueReference="569" dependencies="2 560 561 564 562 563 565 572"/>
     <Output valueReference="570" dependencies="560 561 564 562 563 565 572"/>
     <Output valueReference="571" dependencies="560 561 564 562 563 565 572"/>
-    <Output valueReference="572" dependencies="560 561 564 562 563 565 572"/>
+    <Output valueReference="572" dependencies="572"/>
     <Output valueReference="573" dependencies="1 560 561 564 562 563 565 572"/>
     <Output valueReference="574" dependencies="560 561 564 562 563 565 572"/>
     <Output valueReference="575" dependencies="560 561 564 562 563 565 572"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{3812a1f4-8520-46c1-2828-8166bbc89a2c}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="escooter" guid="{9466020f-43f5-74ee-8fde-8179639e37f5}" description="E-scooter ride vibration (Cano-Moreno et al. 2021): 3-DOF frame+rider, front suspension, tyres with lift-off, built-in ISO 8608 road, ISO 2631-1 comfort and health evaluation" version="0.1.0" generationTool="escooter-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="escooter" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="escooter" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -703,7 +703,7 @@
       <Unknown index="90" dependencies="2 81 82 85 83 84 86 93"/>
       <Unknown index="91" dependencies="81 82 85 83 84 86 93"/>
       <Unknown index="92" dependencies="81 82 85 83 84 86 93"/>
-      <Unknown index="93" dependencies="81 82 85 83 84 86 93"/>
+      <Unknown index="93" dependencies="93"/>
       <Unknown index="94" dependencies="1 81 82 85 83 84 86 93"/>
       <Unknown index="95" dependencies="81 82 85 83 84 86 93"/>
       <Unknown index="96" dependencies="81 82 85 83 84 86 93"/>
@@ -816,7 +816,7 @@
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
-      <Unknown index="93"/>
+      <Unknown index="93" dependencies=""/>
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>

@@ -1,9 +1,13 @@
 """The commute system once: its components, connections and parameter sets.
 
-Three FMUs: `cycle` (drive cycle: speed profile), `scooter` (this project's FMU) and `road`
-(road profile streamed by distance). The scooter's `distance` output has no direct feedthrough
-(its model structure lists no input dependency), so the loop cycle -> scooter -> road ->
+Three FMUs: `drive` (drive cycle: speed profile), `scooter` (this project's FMU) and `road`
+(road profile streamed by distance). The scooter's `distance` output depends on no input, in a
+step or at initialization (its model structure lists none), so the loop scooter -> road ->
 scooter is not algebraic: `check_no_algebraic_loop` asserts that from the model descriptions.
+
+No component is named like the first part of one of its own variables (`cycle` would be, with
+`cycle.v_cruise`): OMSimulator reads a component's parameter `cycle.repeat` bound to component
+`cycle` as `repeat`, an unknown variable.
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ from ..paths import ROOT
 FMU_DIR = ROOT / "target" / "fmu"
 SSP_DIR = ROOT / "target" / "ssp"
 SSP = SSP_DIR / "commute.ssp"
+"""The system with the default parameter set (`commute`)."""
 OSP_DIR = SSP_DIR / "commute-osp"
 SYSTEM = "commute"
 STEP = 0.01
@@ -45,6 +50,11 @@ TRIP: dict[str, float | int | bool] = {
     "cycle.repeat": False,
 }
 
+AT_REST: dict[tuple[str, str], float] = {("drive", "speed"): 0.0, ("scooter", "distance"): 0.0,
+                                         ("road", "road_height"): 0.0}
+"""Every connected output at t = 0: the trip stands still (cycle.t_start > 0) at distance 0, on
+a road at height 0 (the commute profile starts there; the road-class sets scale it to 0)."""
+
 
 @dataclass(frozen=True)
 class Component:
@@ -67,11 +77,11 @@ class ParameterSet:
     values: dict[str, dict[str, float | int | bool]] = field(default_factory=dict)
 
 
-COMPONENTS = (Component("cycle", "drive_cycle.fmu"), Component("scooter", "escooter.fmu"),
+COMPONENTS = (Component("drive", "drive_cycle.fmu"), Component("scooter", "escooter.fmu"),
               Component("road", "road_profile.fmu"))
 
 CONNECTIONS = (
-    Connection(("cycle", "speed"), ("scooter", "speed")),
+    Connection(("drive", "speed"), ("scooter", "speed")),
     Connection(("scooter", "distance"), ("road", "distance")),
     Connection(("road", "road_height"), ("scooter", "road_height")),
 )
@@ -82,13 +92,19 @@ def parameter_sets() -> dict[str, ParameterSet]:
     ISO 8608 class (the scooter's built-in road of that class, the road unit scaled to 0)."""
     sets = {"commute": ParameterSet(
         "commute", "the road unit's profile (1 km AB then 1 km CD); built-in road flat",
-        {"cycle": dict(TRIP), "scooter": {"road.phi0": 0.0}, "road": {"profile.scale": 1.0}})}
+        {"drive": dict(TRIP), "scooter": {"road.phi0": 0.0}, "road": {"profile.scale": 1.0}})}
     for cls, phi0 in ROAD_CLASSES.items():
         sets[cls] = ParameterSet(
             cls, f"the scooter's built-in ISO 8608 class {cls} road; road unit scaled to 0",
-            {"cycle": dict(TRIP), "scooter": {"road.phi0": phi0},
+            {"drive": dict(TRIP), "scooter": {"road.phi0": phi0},
              "road": {"profile.scale": 0.0}})
     return sets
+
+
+def ssp_path(set_name: str = "commute", folder: Path = SSP_DIR) -> Path:
+    """The archive whose SSD binds `set_name`: commute.ssp for the default set, else
+    commute-<set>.ssp (one per road class, so that every SSP engine can select a class)."""
+    return folder / ("commute.ssp" if set_name == "commute" else f"commute-{set_name}.ssp")
 
 
 def fmu_paths(fmu_dir: Path = FMU_DIR) -> dict[str, Path]:
@@ -99,11 +115,14 @@ def missing_fmus(fmu_dir: Path = FMU_DIR) -> list[Path]:
     return [p for p in fmu_paths(fmu_dir).values() if not p.is_file()]
 
 
-def feedthrough(fmu: Path) -> dict[str, set[str]]:
-    """output name -> the input names it depends on directly (model structure)."""
+def feedthrough(fmu: Path, initial: bool = False) -> dict[str, set[str]]:
+    """output name -> the input names it depends on directly: in a step (ModelStructure/
+    Outputs) or, with `initial`, at initialization (ModelStructure/InitialUnknowns)."""
     md = read_model_description(str(fmu))
     out: dict[str, set[str]] = {}
-    for unknown in md.outputs:
+    for unknown in md.initialUnknowns if initial else md.outputs:
+        if unknown.variable.causality != "output":
+            continue
         deps = unknown.dependencies
         if deps is None:  # no dependencies attribute: depends on every input
             inputs = {v.name for v in md.modelVariables if v.causality == "input"}
@@ -115,8 +134,15 @@ def feedthrough(fmu: Path) -> dict[str, set[str]]:
 
 def check_no_algebraic_loop(fmus: Mapping[str, Path],
                             connections: Sequence[Connection] = CONNECTIONS) -> None:
-    """Raise ValueError if the connections close a loop of direct feedthroughs."""
-    through = {name: feedthrough(path) for name, path in fmus.items()}
+    """Raise ValueError if the connections close a loop of direct feedthroughs, in a step or
+    at initialization (where OMSimulator looks for loops too)."""
+    for initial in (False, True):
+        through = {name: feedthrough(path, initial) for name, path in fmus.items()}
+        find_loop(through, connections, "initialization" if initial else "step")
+
+
+def find_loop(through: Mapping[str, Mapping[str, set[str]]],
+              connections: Sequence[Connection], phase: str) -> None:
     # edges between ports: an input feeds the outputs depending on it; a connection feeds
     # its end input from its start output
     edges: dict[tuple[str, str], set[tuple[str, str]]] = {}
@@ -130,14 +156,14 @@ def check_no_algebraic_loop(fmus: Mapping[str, Path],
 
     def visit(node: tuple[str, str], path: list[tuple[str, str]]) -> None:
         state[node] = 1
-        for nxt in edges.get(node, ()):
+        for nxt in sorted(edges.get(node, ())):
             if state.get(nxt) == 1:
                 loop = " -> ".join(".".join(n) for n in [*path, node, nxt])
-                raise ValueError(f"algebraic loop: {loop}")
+                raise ValueError(f"algebraic loop ({phase}): {loop}")
             if nxt not in state:
                 visit(nxt, [*path, node])
         state[node] = 2
 
-    for node in list(edges):
+    for node in sorted(edges):
         if node not in state:
             visit(node, [])

@@ -173,6 +173,7 @@ pub const INFO: ModelInfo = ModelInfo {
     generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")),
     can_interpolate_inputs: false,
     default_experiment: ["0", "300", "0.01"],
+    independent_at_start: &[],
 };
 
 /// The table as ModelVariables entries.
