@@ -41,7 +41,7 @@ import time as clock
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from fmpy import extract, read_model_description
@@ -134,6 +134,32 @@ def speed_table(points: Sequence[tuple[float, float]]) -> InputTable:
 
 
 # --------------------------------------------------------------------------- FMI adapters
+
+class ModelExchange(Protocol):
+    """What the master calls: an FMU's Model Exchange interface, FMI 2 or FMI 3 alike."""
+
+    nx: int
+    nz: int
+    needs_completed_step: bool
+    log: list[str]
+
+    def set(self, values: Mapping[str, Any]) -> None: ...
+    def get(self, names: Sequence[str]) -> dict[str, float]: ...
+    def initialize(self, start_time: float, stop_time: float, tolerance: float) -> None: ...
+    def exit_initialization(self) -> None: ...
+    def update_discrete_states(self) -> tuple[bool, bool, bool, bool, bool, float]: ...
+    def enter_continuous_time_mode(self) -> None: ...
+    def enter_event_mode(self) -> None: ...
+    def completed_integrator_step(self) -> tuple[bool, bool]: ...
+    def set_time(self, t: float) -> None: ...
+    def set_states(self, x: np.ndarray) -> None: ...
+    def get_states(self, x: np.ndarray) -> None: ...
+    def get_nominals(self, x: np.ndarray) -> None: ...
+    def get_derivatives(self, dx: np.ndarray) -> None: ...
+    def get_event_indicators(self, z: np.ndarray) -> None: ...
+    def terminate(self) -> None: ...
+    def free(self) -> None: ...
+
 
 class Fmu:
     """The calls the master makes, over fmpy's FMU2Model or FMU3Model; log messages collected."""
@@ -238,11 +264,40 @@ class Fmu:
         return (bool(info[0]), bool(info[1]), bool(info[2]), bool(info[3]), bool(info[4]),
                 float(info[5]))
 
+    def enter_continuous_time_mode(self) -> None:
+        self.fmu.enterContinuousTimeMode()
+
+    def enter_event_mode(self) -> None:
+        self.fmu.enterEventMode()
+
+    def completed_integrator_step(self) -> tuple[bool, bool]:
+        """(enter event mode, terminate)."""
+        event, terminate = self.fmu.completedIntegratorStep(True)
+        return bool(event), bool(terminate)
+
+    def set_time(self, t: float) -> None:
+        self.fmu.setTime(t)
+
+    def set_states(self, x: np.ndarray) -> None:
+        self.fmu.setContinuousStates(pointer(x), self.nx)
+
+    def get_states(self, x: np.ndarray) -> None:
+        self.fmu.getContinuousStates(pointer(x), self.nx)
+
+    def get_nominals(self, x: np.ndarray) -> None:
+        self.fmu.getNominalsOfContinuousStates(pointer(x), self.nx)
+
     def get_derivatives(self, dx: np.ndarray) -> None:
         if self.version == 2:
             self.fmu.getDerivatives(pointer(dx), self.nx)
         else:
             self.fmu.getContinuousStateDerivatives(pointer(dx), self.nx)
+
+    def get_event_indicators(self, z: np.ndarray) -> None:
+        self.fmu.getEventIndicators(pointer(z), self.nz)
+
+    def terminate(self) -> None:
+        self.fmu.terminate()
 
     def free(self) -> None:
         if not self._freed:
@@ -302,7 +357,7 @@ class CvodeMaster:
 
     # inputs ------------------------------------------------------------------------
 
-    def _apply_inputs(self, fmu: Fmu, t: float, after_event: bool = False) -> None:
+    def _apply_inputs(self, fmu: ModelExchange, t: float, after_event: bool = False) -> None:
         if self.inputs is not None:
             fmu.set(dict(zip(self.inputs.names, self.inputs.at(t, after_event))))
 
@@ -311,33 +366,32 @@ class CvodeMaster:
 
     # CVODE ------------------------------------------------------------------------
 
-    def _solver(self, fmu: Fmu) -> tuple[CVODE, np.ndarray]:
+    def _solver(self, fmu: ModelExchange) -> tuple[CVODE, np.ndarray]:
         nx = max(fmu.nx, 1)  # fmusim's dummy state of a model without states
         x = np.zeros(nx)
         nominals = np.ones(nx)
         if fmu.nx > 0:
-            fmu.fmu.getContinuousStates(pointer(x), fmu.nx)
-            fmu.fmu.getNominalsOfContinuousStates(pointer(nominals), fmu.nx)
+            fmu.get_states(x)
+            fmu.get_nominals(nominals)
         else:
             x[0] = 1.0
-        inner = fmu.fmu
 
         def rhs(t: float, y: np.ndarray, yp: np.ndarray) -> None:
             self.stats["rhs"] += 1
-            inner.setTime(t)
+            fmu.set_time(t)
             if fmu.nx == 0:
                 yp[0] = 0.0
                 return
             self._apply_inputs(fmu, t)
-            inner.setContinuousStates(pointer(y), fmu.nx)
+            fmu.set_states(y)
             fmu.get_derivatives(yp)
 
         def roots(t: float, y: np.ndarray, z: np.ndarray) -> None:
-            inner.setTime(t)
+            fmu.set_time(t)
             self._apply_inputs(fmu, t)
             if fmu.nx > 0:
-                inner.setContinuousStates(pointer(y), fmu.nx)
-            inner.getEventIndicators(pointer(z), fmu.nz)
+                fmu.set_states(y)
+            fmu.get_event_indicators(z)
 
         options: dict[str, Any] = dict(method="BDF", linsolver="dense", rtol=self.rtol,
                                        atol=nominals * self.rtol, max_step=0.0)
@@ -354,7 +408,8 @@ class CvodeMaster:
         if not res.success:
             raise SolverFailure(f"CVodeInit at t = {t}: {res.message}")
 
-    def _step(self, solver: CVODE, fmu: Fmu, t_next: float, stop: bool) -> tuple[float, bool]:
+    def _step(self, solver: CVODE, fmu: ModelExchange, t_next: float,
+              stop: bool) -> tuple[float, bool]:
         """CVode to t_next (CV_NORMAL; t_next the stop time too with `stop`): the time
         reached and whether a root was found; the states reached are set in the FMU."""
         printed = io.StringIO()
@@ -370,15 +425,15 @@ class CvodeMaster:
             raise SolverFailure(f"CVode failed at t = {res.t!r}: {res.message}"
                                 + (f" ({detail})" if detail else ""), float(res.t))
         if fmu.nx > 0:
-            fmu.fmu.setContinuousStates(pointer(np.ascontiguousarray(res.y)), fmu.nx)
+            fmu.set_states(np.ascontiguousarray(res.y))
         return float(res.t), res.status == 2
 
-    def _reset(self, solver: CVODE, fmu: Fmu, t: float) -> None:
+    def _reset(self, solver: CVODE, fmu: ModelExchange, t: float) -> None:
         """FMICVodeReset: the FMU's states, CVodeReInit (the nominals fmusim reads again
         never reach CVODE, which copied the tolerances at CVodeSVtolerances)."""
         x = np.zeros(max(fmu.nx, 1))
         if fmu.nx > 0:
-            fmu.fmu.getContinuousStates(pointer(x), fmu.nx)
+            fmu.get_states(x)
         else:
             x[0] = 1.0
         self.stats["resets"] += 1
@@ -386,12 +441,12 @@ class CvodeMaster:
 
     # the simulation loop -----------------------------------------------------------
 
-    def _sample(self, fmu: Fmu, t: float, rows: list[list[float]]) -> None:
+    def _sample(self, fmu: ModelExchange, t: float, rows: list[list[float]]) -> None:
         if self.record:
             values = fmu.get(self.outputs)
             rows.append([t, *(values[n] for n in self.outputs)])
 
-    def _event_iteration(self, fmu: Fmu) -> tuple[bool, bool, bool, float]:
+    def _event_iteration(self, fmu: ModelExchange) -> tuple[bool, bool, bool, float]:
         """(terminate, reset solver, next time defined, next time)."""
         reset = False
         while True:
@@ -400,9 +455,11 @@ class CvodeMaster:
             if terminate or not again:
                 return terminate, reset, defined, nxt
 
-    def run(self) -> Ride:
+    def run(self, model: ModelExchange | None = None) -> Ride:
+        """The ride, on `model` if given (else the FMU file, instantiated here); the model is
+        terminated and freed at the end."""
         wall = clock.perf_counter()
-        fmu = Fmu(self.path)
+        fmu = model if model is not None else Fmu(self.path)
         rows: list[list[float]] = []
         t = 0.0
         message = ""
@@ -415,7 +472,7 @@ class CvodeMaster:
             terminate, _, defined, next_event = self._event_iteration(fmu)
             if terminate:
                 raise SolverFailure("the FMU asked to terminate in the initial event iteration")
-            fmu.fmu.enterContinuousTimeMode()
+            fmu.enter_continuous_time_mode()
             solver, x = self._solver(fmu)
             self._start(solver, t, x)
             n_steps = 0
@@ -434,13 +491,13 @@ class CvodeMaster:
                 time_event = defined and is_close(t_next, next_event)
                 stop = self.stop_at_events and (input_event or time_event)
                 t, state_event = self._step(solver, fmu, t_next, stop)
-                fmu.fmu.setTime(t)
+                fmu.set_time(t)
                 self._apply_inputs(fmu, t)
                 if is_close(t, regular):
                     n_steps += 1
                 step_event = False
                 if fmu.needs_completed_step:
-                    step_event, terminate = fmu.fmu.completedIntegratorStep(True)
+                    step_event, terminate = fmu.completed_integrator_step()
                     if terminate:
                         raise SolverFailure(f"the FMU asked to terminate at t = {t!r}")
                 if input_event or time_event or state_event or step_event:
@@ -449,13 +506,13 @@ class CvodeMaster:
                                        ("state_events", state_event),
                                        ("step_events", step_event)]:
                         self.stats[name] += int(bool(flag))
-                    fmu.fmu.enterEventMode()
+                    fmu.enter_event_mode()
                     if input_event:
                         self._apply_inputs(fmu, t, after_event=True)
                     terminate, reset, defined, next_event = self._event_iteration(fmu)
                     if terminate:
                         raise SolverFailure(f"the FMU asked to terminate at t = {t!r}")
-                    fmu.fmu.enterContinuousTimeMode()
+                    fmu.enter_continuous_time_mode()
                     if reset or self.reset_every_event:
                         self._reset(solver, fmu, t)
                 if is_close(t, regular):
@@ -471,7 +528,7 @@ class CvodeMaster:
         with contextlib.suppress(FMICallException):
             values = fmu.get(self.outputs)
         with contextlib.suppress(FMICallException):
-            fmu.fmu.terminate()
+            fmu.terminate()
         fmu.free()
         series = None
         if self.record:
