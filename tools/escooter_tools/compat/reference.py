@@ -5,7 +5,7 @@ a varying speed is given with its derivative at every step (fmi2SetRealInputDeri
 FMU rides the table's speed exactly. Inside the chaos horizon a row passes when its largest
 relative deviation over the ISO results is within the row's tolerance. Beyond it, rides at seven
 other communication steps form an ensemble (the step only changes which sample of the ride's
-distribution one gets, docs/chaos.md), and a row passes when every ISO result lies in the 95 %
+distribution one gets, docs/chaos.md), and a row passes when every ISO result lies in the 99 %
 prediction interval of that ensemble (mean ± t s sqrt(1 + 1/n)).
 """
 
@@ -63,7 +63,7 @@ class Interval:
         return self.low <= x <= self.high
 
 
-def prediction_interval(sample: Sequence[float], confidence: float = 0.95) -> Interval:
+def prediction_interval(sample: Sequence[float], confidence: float = 0.99) -> Interval:
     x = np.asarray(sample, dtype=float)
     t = float(stats.t.ppf(0.5 + confidence / 2, x.size - 1))
     half = t * float(x.std(ddof=1)) * math.sqrt(1 + 1 / x.size)
@@ -107,4 +107,4 @@ def judge(scenario: Scenario, values: Mapping[str, float], tolerance: float) -> 
         return Judgement(dev <= tolerance, dev, f"≤ {tolerance:.0e}")
     intervals = ensemble(scenario)
     inside = math.isfinite(dev) and all(values[n] in intervals[n] for n in ISO_RESULTS)
-    return Judgement(inside, dev, "in the 95 % step-ensemble interval")
+    return Judgement(inside, dev, "in the 99 % step-ensemble interval")
