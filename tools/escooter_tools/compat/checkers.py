@@ -14,9 +14,12 @@ from .outcome import Outcome, failed, short
 from .scenarios import ISO_RESULTS, Scenario
 
 
-def fmucheck_version(binary: str) -> str:
+def fmucheck_version(binary: str, label: str | None = None) -> str:
+    """`label` (FMUCHECK_VERSION) if given: builds from source may call themselves "Test"."""
+    if label:
+        return f"fmuCheck ({label})"
     first = run_program([binary, "-v"], timeout=60).stdout.strip().splitlines()
-    return "fmuCheck" + (f" ({short(first[0], 60)})" if first else "")
+    return "fmuCheck" + (f" ({short(first[0].split(' build date')[0], 60)})" if first else "")
 
 
 def run_fmucheck(binary: str, fmu: Path, kind: str) -> Outcome:
@@ -56,7 +59,9 @@ def run_omsimulator(binary: str, target: Path, scenario: Scenario, mode: str,
                f"--stepSize={STEP!r}", f"--resultFile={result}"]
         if rtol is not None:
             cmd += ["--solver=cvode", f"--tolerance={rtol!r}"]
-        proc = run_program(cmd + [str(target)])
+        # run in the fresh directory too: OMSimulator leaves its model's folder in the
+        # current one when it crashes
+        proc = run_program(cmd + [str(target)], cwd=Path(tmp))
         values, reached = read_result(result, names)
     errors = [ln for ln in (proc.stdout + proc.stderr).splitlines() if ln.startswith("error")]
     if proc.returncode != 0 or errors:

@@ -184,8 +184,9 @@ def run_ecos(scenario: Scenario) -> Outcome:
 
 # --------------------------------------------------------------------------- programs
 
-def run_program(cmd: Sequence[str], timeout: float = TIMEOUT) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(list(cmd), capture_output=True, text=True, timeout=timeout, cwd=ROOT)
+def run_program(cmd: Sequence[str], timeout: float = TIMEOUT,
+                cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(list(cmd), capture_output=True, text=True, timeout=timeout, cwd=cwd)
 
 
 def error_line(text: str) -> str:

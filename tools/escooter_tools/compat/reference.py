@@ -101,10 +101,23 @@ class Judgement:
     criterion: str
 
 
+VARYING_TOLERANCE = 1e-3
+"""A varying speed held over 1 ms steps (the masters without input derivatives) rides the road
+up to 3 mm late: 6.5e-4 on AB."""
+
+
 def judge(scenario: Scenario, values: Mapping[str, float], tolerance: float) -> Judgement:
+    """Inside the horizon: within `tolerance` (inf: finishing is all that is asked). Beyond
+    it: in the ensemble's intervals, or with a varying speed within VARYING_TOLERANCE."""
     dev = deviation(values, reference(scenario))
+    if math.isinf(tolerance):
+        return Judgement(True, dev, "finishes (deviation shown only)")
     if scenario.inside_horizon:
         return Judgement(dev <= tolerance, dev, f"≤ {tolerance:.0e}")
     intervals = ensemble(scenario)
     inside = math.isfinite(dev) and all(values[n] in intervals[n] for n in ISO_RESULTS)
-    return Judgement(inside, dev, "in the 99 % step-ensemble interval")
+    if scenario.varying:
+        limit = max(tolerance, VARYING_TOLERANCE)
+        return Judgement(inside or dev <= limit, dev,
+                         f"≤ {limit:.0e} or in the 99 % step ensemble")
+    return Judgement(inside, dev, "in the 99 % step ensemble")

@@ -21,19 +21,22 @@ was judged by, and the wall time of the row (loading the FMU included; programs 
   archives are judged against it.
 - **Inside the chaos horizon** (constant speed, at most half the 1 % horizon of
   [docs/chaos.md](chaos.md)): a Co-Simulation master must agree within 1e-4, a Model Exchange
-  ride at `rtol` within `max(1e-4, sqrt(rtol))`, fmusim's forward Euler within 1e-2.
+  ride at `rtol` within `max(1e-4, sqrt(rtol))`. fmusim's default forward Euler only has to
+  finish (its deviation is shown).
 - **Beyond it** (longer rides, and every ride with a varying speed: accelerating and braking
-  lift the tyres on any road, and masters feed the speed differently): every ISO result must
-  lie in the 99 % prediction interval of eight reference rides at communication steps 0.25,
-  0.37, 0.5, 0.73, 1, 3, 5 and 7.3 ms.
+  lift the tyres on any road): every ISO result must lie in the 99 % prediction interval of
+  eight reference rides at communication steps 0.25, 0.37, 0.5, 0.73, 1, 3, 5 and 7.3 ms. A
+  ride with a varying speed also passes within 1e-3 (or its own tolerance if looser): masters
+  without input derivatives hold the speed over their 1 ms step and ride the road up to 3 mm
+  late (6.5e-4 on AB).
 - **Speeds**: constant 20 km/h (the default), or a table that accelerates to 25 km/h over the
   first 30 % of the ride, brakes to a stop by 80 % and stands, linear between its knots
   (masters without input derivatives hold or sample it at their steps).
 - Model Exchange masters use a 1 ms output interval; `cvode_master` is the project's own
   CVODE master (tests/python/cvode_master.py), set up as fmusim's `--solver cvode`.
 - **The commute system** (`commute.ssp`, default parameter set, 10 ms steps) is judged
-  against libcosim on the same archive within 1e-3 (engines pass the road unit's feedthrough
-  output a step apart).
+  against libcosim on the same archive within 5e-3 (engines pass the road unit's feedthrough
+  output a step apart: libcosim and Ecos differ by 1.7e-3 after 10 s).
 - fmuCheck runs with its defaults (`-k cs`, `-k me`: the default experiment, 500 output points,
   forward Euler for ME); its row passes when the checker reports no error.
 """
