@@ -145,7 +145,8 @@ class ModelExchange(Protocol):
 
     def set(self, values: Mapping[str, Any]) -> None: ...
     def get(self, names: Sequence[str]) -> dict[str, float]: ...
-    def initialize(self, start_time: float, stop_time: float, tolerance: float) -> None: ...
+    def initialize(self, start_time: float, stop_time: float,
+                   tolerance: float | None) -> None: ...
     def exit_initialization(self) -> None: ...
     def update_discrete_states(self) -> tuple[bool, bool, bool, bool, bool, float]: ...
     def enter_continuous_time_mode(self) -> None: ...
@@ -242,7 +243,10 @@ class Fmu:
 
     # the state machine ---------------------------------------------------------------
 
-    def initialize(self, start_time: float, stop_time: float, tolerance: float) -> None:
+    def initialize(self, start_time: float, stop_time: float,
+                   tolerance: float | None) -> None:
+        """setupExperiment and enterInitializationMode (FMI 2), or the latter (FMI 3); the
+        tolerance is defined only when given (as fmusim: only when > 0)."""
         if self.version == 2:
             self.fmu.setupExperiment(tolerance=tolerance, startTime=start_time,
                                      stopTime=stop_time)
@@ -466,7 +470,8 @@ class CvodeMaster:
         finished = False
         try:
             fmu.set(self.start_values)
-            fmu.initialize(0.0, self.stop_time, self.tolerance or 0.0)
+            fmu.initialize(0.0, self.stop_time,
+                           self.tolerance if self.tolerance and self.tolerance > 0 else None)
             self._apply_inputs(fmu, t)
             fmu.exit_initialization()
             terminate, _, defined, next_event = self._event_iteration(fmu)

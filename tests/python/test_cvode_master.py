@@ -195,7 +195,8 @@ class Staircase:
     def get(self, names: Any) -> dict[str, float]:
         return {n: {"x": self.x, "u": float(self.u)}[n] for n in names}
 
-    def initialize(self, start_time: float, stop_time: float, tolerance: float) -> None:
+    def initialize(self, start_time: float, stop_time: float,
+                   tolerance: float | None) -> None:
         self.mode = "init"
 
     def exit_initialization(self) -> None:
