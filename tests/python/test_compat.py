@@ -58,12 +58,14 @@ def test_table_names_every_row_and_the_tools(tiny):
 def test_failing_rows_render_with_time_and_message():
     ok = Row("a.fmu", "ME", "m 1", "AB", Outcome(True, {}, "", None, 1.25), 2e-5, "≤ 1e-04",
              True)
-    bad = Row("a.fmu", "ME", "m 1", "CD", Outcome(False, {}, "CVode failed", 0.3665, 0.5),
-              None, "finishes", False)
+    bad = Row("a.fmu", "ME", "m 1", "CD",
+              Outcome(False, {}, "CVode failed in /home/x/cvode.c", 0.3665, 0.5), None,
+              "finishes", False)
     text = render([ok, bad], "tiny", "abc", ["m 1"])
     assert "**1 of 2 rows pass.**" in text
     assert "| yes | 2.0e-05 | ≤ 1e-04 | 1.2 | pass |" in text
-    assert "| **no** at t = 0.3665 s: CVode failed | — | finishes | 0.5 | **FAIL** |" in text
+    assert "| **no** at t = 0.3665 s: CVode failed in cvode.c | — | finishes | 0.5 | **FAIL** |" \
+        in text
 
 
 def test_messages_lose_machine_paths():

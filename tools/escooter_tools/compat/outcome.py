@@ -30,7 +30,7 @@ class Outcome:
 
 
 def failed(message: str, reached: float | None = None, wall: float = 0.0) -> Outcome:
-    return Outcome(False, {}, message, reached, wall)
+    return Outcome(False, {}, short(message), reached, wall)
 
 
 PATH = re.compile(r"(?<![\w.])~?(?:/[\w.+-]+)+/([\w.+-]+)")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from .outcome import short
 from .rows import Row
 
 INTRO = """\
@@ -52,10 +53,11 @@ def fmt_dev(row: Row) -> str:
 
 def fmt_finished(row: Row) -> str:
     out = row.outcome
+    message = short(out.message)
     if out.finished:
-        return "yes" + (f" ({out.message})" if out.message else "")
+        return "yes" + (f" ({message})" if message else "")
     at = f" at t = {out.reached:.4g} s" if out.reached is not None else ""
-    return f"**no**{at}: {out.message}" if out.message else f"**no**{at}"
+    return f"**no**{at}: {message}" if message else f"**no**{at}"
 
 
 def render(rows: Sequence[Row], matrix: str, commit: str, tools: Sequence[str],
