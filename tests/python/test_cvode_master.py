@@ -145,13 +145,13 @@ def test_speed_jump_is_an_input_event(fmu):
     """20 km/h, then 15 km/h from t = 1 s (a repeated time in the table): one input event;
     the distance is the piecewise-constant speed's. The jump in the distance's derivative is
     not a change of the states, so CVODE keeps its history across it (as in fmusim): at
-    rtol 1e-6 it copes."""
+    rtol 1e-8 it copes (at 1e-10 it fails the error test at the jump, as fmusim does)."""
     table = speed_table([(0.0, V0), (1.0, V0), (1.0, 15 / 3.6), (2.0, 15 / 3.6)])
     start = {"road.phi0": ROADS["AB"], "tire.liftoff": False}
-    ride = simulate(fmu, 2.0, 1e-6, start_values=start, inputs=table, outputs=["distance"])
+    ride = simulate(fmu, 2.0, TIGHT, start_values=start, inputs=table, outputs=["distance"])
     assert_finished(ride, 2.0)
     assert ride.stats["input_events"] == 1
-    assert ride.values["distance"] == pytest.approx(V0 + 15 / 3.6, rel=1e-6)
+    assert ride.values["distance"] == pytest.approx(V0 + 15 / 3.6, rel=1e-8)
 
 
 def test_input_table_reads_as_fmusim():
