@@ -362,29 +362,6 @@ fn relative_links_are_parsed() {
     assert_eq!(resolve("docs/fmi.md", "../../elsewhere.md"), None);
 }
 
-/// Pages linked from README.md that are written on other branches at the time of writing:
-/// their links may point nowhere only while the page is missing (see the test below).
-const PAGES_STILL_TO_COME: [&str; 3] = [
-    "docs/compatibility.md",
-    "docs/inputs.md",
-    "docs/commute-system.md",
-];
-
-#[test]
-fn pages_still_to_come_are_still_missing() {
-    let files = text_files();
-    let arrived: Vec<&str> = PAGES_STILL_TO_COME
-        .iter()
-        .copied()
-        .filter(|page| files.iter().any(|(p, _)| p == page))
-        .collect();
-    assert!(
-        arrived.is_empty(),
-        "{arrived:?} exist now: remove them from PAGES_STILL_TO_COME in tests/docs.rs so that \
-         links to them are checked"
-    );
-}
-
 /// Every relative link of every Markdown file (README.md, docs/*.md, the units' READMEs)
 /// names a file or folder of the repository, and an anchor that Markdown file defines.
 #[test]
@@ -414,9 +391,7 @@ fn relative_links_resolve() {
                 .iter()
                 .any(|p| *p == target || p.starts_with(&format!("{target}/")));
             if !exists {
-                if !PAGES_STILL_TO_COME.contains(&target.as_str()) {
-                    broken.push(format!("{path}: {file}: no such file"));
-                }
+                broken.push(format!("{path}: {file}: no such file"));
                 continue;
             }
             let (Some(anchor), Some((_, target_text))) =

@@ -52,7 +52,7 @@ def test_table_names_every_row_and_the_tools(tiny):
     for tool in ["fmpy 0.3.32", "libcosimpy", "ecospy", "Rust fmi crate", "SUNDIALS"]:
         assert tool in text
     assert "Commit `" in text
-    assert "/work/" not in text and "/home/" not in text and "/tmp/" not in text
+    assert not any(f"/{d}/" in text for d in ["work", "home", "tmp"]), "a machine path"
 
 
 def test_failing_rows_render_with_time_and_message():
