@@ -11,6 +11,8 @@ prediction interval of that ensemble (mean ± t s sqrt(1 + 1/n)).
 
 from __future__ import annotations
 
+import contextlib
+import io
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -20,6 +22,7 @@ import numpy as np
 from scipy import stats
 
 from ..fmu import Model
+from .outcome import short
 from .scenarios import ARCHIVES, ISO_RESULTS, Scenario, speed_at
 
 STEP = 1e-3
@@ -27,9 +30,26 @@ ENSEMBLE_STEPS = (0.25e-3, 0.37e-3, 0.5e-3, 0.73e-3, 3e-3, 5e-3, 7.3e-3)
 """None a multiple of the FMU's 2 ms internal step (those give the 2 ms ride again)."""
 
 
+class ReferenceFailure(Exception):
+    pass
+
+
 def cs_ride(scenario: Scenario, step: float = STEP,
             names: Sequence[str] = ISO_RESULTS) -> dict[str, float]:
-    """The named values at the end of the ride, FMI 2.0 Co-Simulation at `step`."""
+    """The named values at the end of the ride, FMI 2.0 Co-Simulation at `step`; a failure
+    raises ReferenceFailure with the FMU's last error message and the time."""
+    printed = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(printed):
+            return _cs_ride(scenario, step, names)
+    except Exception as exc:
+        errors = [ln for ln in printed.getvalue().splitlines() if ln.startswith("[ERROR]")]
+        at = f" (step from t = {exc.args[1]!r} s)" if len(exc.args) > 1 else ""
+        raise ReferenceFailure(short((errors[-1] if errors else str(exc.args[0])) + at)) \
+            from exc
+
+
+def _cs_ride(scenario: Scenario, step: float, names: Sequence[str]) -> dict[str, float]:
     points = scenario.speed_points()
     n = int(round(scenario.stop_time / step))
     with Model(ARCHIVES["fmi2"]) as model:
@@ -42,11 +62,14 @@ def cs_ride(scenario: Scenario, step: float = STEP,
             for k in range(n):
                 t = k * step
                 h = min(step, scenario.stop_time - t)
-                if points:
-                    v, slope = speed_at(points, t)
-                    inst.set({"speed": v})
-                    inst.slave.setRealInputDerivatives(vr, [1], [slope])
-                inst.do_step(t, h)
+                try:
+                    if points:
+                        v, slope = speed_at(points, t)
+                        inst.set({"speed": v})
+                        inst.slave.setRealInputDerivatives(vr, [1], [slope])
+                    inst.do_step(t, h)
+                except Exception as exc:
+                    raise RuntimeError(str(exc), t) from exc
             values = inst.get(list(names))
             inst.terminate()
         finally:
@@ -76,12 +99,28 @@ def reference(scenario: Scenario) -> dict[str, float]:
     return cs_ride(Scenario("fmi2", scenario.road, scenario.stop_time, scenario.varying))
 
 
+@dataclass(frozen=True)
+class Ensemble:
+    intervals: dict[str, Interval] | None
+    """None with fewer than three rides."""
+    failures: tuple[tuple[float, str], ...]
+    """(step, message) of the reference rides that failed."""
+
+
 @cache
-def ensemble(scenario: Scenario) -> dict[str, Interval]:
+def ensemble(scenario: Scenario) -> Ensemble:
     """Prediction intervals of the ISO results over the 1 ms ride and ENSEMBLE_STEPS."""
     base = Scenario("fmi2", scenario.road, scenario.stop_time, scenario.varying)
-    rides = [reference(base)] + [cs_ride(base, step) for step in ENSEMBLE_STEPS]
-    return {name: prediction_interval([r[name] for r in rides]) for name in ISO_RESULTS}
+    rides, failures = [], []
+    for step in (STEP, *ENSEMBLE_STEPS):
+        try:
+            rides.append(reference(base) if step == STEP else cs_ride(base, step))
+        except ReferenceFailure as exc:
+            failures.append((step, str(exc)))
+    intervals = None
+    if len(rides) >= 3:
+        intervals = {n: prediction_interval([r[n] for r in rides]) for n in ISO_RESULTS}
+    return Ensemble(intervals, tuple(failures))
 
 
 def deviation(values: Mapping[str, float], ref: Mapping[str, float]) -> float:
@@ -109,12 +148,17 @@ up to 3 mm late: 6.5e-4 on AB."""
 def judge(scenario: Scenario, values: Mapping[str, float], tolerance: float) -> Judgement:
     """Inside the horizon: within `tolerance` (inf: finishing is all that is asked). Beyond
     it: in the ensemble's intervals, or with a varying speed within VARYING_TOLERANCE."""
-    dev = deviation(values, reference(scenario))
+    try:
+        dev = deviation(values, reference(scenario))
+    except ReferenceFailure as exc:
+        return Judgement(False, math.inf, f"no reference: {exc}")
     if math.isinf(tolerance):
         return Judgement(True, dev, "finishes (deviation shown only)")
     if scenario.inside_horizon:
         return Judgement(dev <= tolerance, dev, f"≤ {tolerance:.0e}")
-    intervals = ensemble(scenario)
+    intervals = ensemble(scenario).intervals
+    if intervals is None:
+        return Judgement(False, dev, "no ensemble: its reference rides failed")
     inside = math.isfinite(dev) and all(values[n] in intervals[n] for n in ISO_RESULTS)
     if scenario.varying:
         limit = max(tolerance, VARYING_TOLERANCE)

@@ -11,7 +11,7 @@ from pathlib import Path
 from . import masters as m
 from .masters import RowSpec
 from .outcome import Outcome
-from .reference import judge
+from .reference import ensemble, judge
 from .scenarios import Scenario
 
 CS_TOLERANCE = 1e-4
@@ -114,6 +114,23 @@ def ride_rows(scenarios: Sequence[Scenario], specs: Sequence[RowSpec],
                       f"{scenario.label}; {spec.settings}", outcome, dev, criterion, passed)
             progress(describe(row))
             rows.append(row)
+        rows += reference_failures(scenario, progress)
+    return rows
+
+
+def reference_failures(scenario: Scenario,
+                       progress: Callable[[str], None] = lambda _: None) -> list[Row]:
+    """A row for every reference ride of the scenario's ensemble that failed (once, on the
+    FMI 2.0 archive's scenario): the FMU failing under fmpy's FMU2Slave is a finding too."""
+    if scenario.inside_horizon or scenario.archive != "fmi2":
+        return []
+    rows = []
+    for step, message in ensemble(scenario).failures:
+        row = Row("escooter.fmu", "CS", f"fmpy {m.package_version('fmpy')} FMU2Slave "
+                  "(reference ensemble)", f"{scenario.label}; step {step * 1e3:g} ms, with "
+                  "speed derivatives", Outcome(False, {}, message), None, "finishes", False)
+        progress(describe(row))
+        rows.append(row)
     return rows
 
 
