@@ -84,7 +84,7 @@ impl Exchange for Fmu {
         assert_eq!(unsafe { fmi2EnterEventMode(self.c) }, fmi2OK);
         let mut info = fmi2EventInfo::default();
         assert_eq!(unsafe { fmi2NewDiscreteStates(self.c, &mut info) }, fmi2OK);
-        assert_eq!(info.valuesOfContinuousStatesChanged, fmi2False);
+        assert_eq!(info.nextEventTimeDefined, fmi2True, "the sample clock's next tick");
         assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.c) }, fmi2OK);
     }
     fn reals(&self, vrs: &[u32]) -> Vec<f64> {
@@ -242,14 +242,16 @@ impl Rk4<'_> {
             .collect();
         self.me.set_time(t + h);
         self.me.set_states(&next);
-        assert!(!self.me.completed_step(), "no step events in this model");
+        // A step event is a tick of the sample clock; a sign change of an indicator a contact
+        // change.
+        let tick = self.me.completed_step();
         let after = self.me.indicators();
-        if before
+        let contact = before
             .iter()
             .zip(&after)
-            .any(|(a, b)| (*a > 0.0) != (*b > 0.0))
-        {
-            self.events += 1;
+            .any(|(a, b)| (*a > 0.0) != (*b > 0.0));
+        self.events += usize::from(contact);
+        if contact || tick {
             self.me.event();
         }
     }

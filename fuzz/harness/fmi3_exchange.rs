@@ -64,7 +64,9 @@ pub(super) fn step(m: &mut Machine, op: u8, input: &mut Input) {
             });
             if legal && !pa.is_null() && !pt.is_null() {
                 assert_eq!(status, fmi3OK);
-                assert_eq!((a, b, d, e, g, t), (0, 0, 0, 0, 0, 0.0), "every output set");
+                // Every output set: no update needed, the sample clock's next tick defined.
+                assert_eq!((a, b, d, g), (0, 0, 0, 1), "every output set");
+                assert!(e <= 1 && t.is_finite() && t > 0.0, "every output set");
             }
         }
         3 => {
