@@ -84,7 +84,10 @@ impl Exchange for Fmu {
         assert_eq!(unsafe { fmi2EnterEventMode(self.c) }, fmi2OK);
         let mut info = fmi2EventInfo::default();
         assert_eq!(unsafe { fmi2NewDiscreteStates(self.c, &mut info) }, fmi2OK);
-        assert_eq!(info.nextEventTimeDefined, fmi2True, "the sample clock's next tick");
+        assert_eq!(
+            info.nextEventTimeDefined, fmi2True,
+            "the sample clock's next tick"
+        );
         assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.c) }, fmi2OK);
     }
     fn reals(&self, vrs: &[u32]) -> Vec<f64> {

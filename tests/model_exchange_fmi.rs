@@ -99,18 +99,22 @@ impl MeRide {
         self.inst
             .completed_integrator_step(true, &mut enter, &mut stop)
             .unwrap();
-        assert!(!enter && !stop);
+        assert!(!stop);
         let after = self.indicators();
-        if before
+        // A step event is a tick of the sample clock; a sign change a contact change.
+        let contact = before
             .iter()
             .zip(&after)
-            .any(|(a, b)| (a > &0.0) != (b > &0.0))
-        {
-            self.events += 1;
+            .any(|(a, b)| (a > &0.0) != (b > &0.0));
+        self.events += usize::from(contact);
+        if contact || enter {
             self.inst.enter_event_mode().unwrap();
             let mut flags = EventFlags::default();
             self.inst.new_discrete_states(&mut flags).unwrap();
-            assert!(!flags.values_of_continuous_states_changed);
+            assert!(
+                flags.next_event_time.is_some(),
+                "the sample clock's next tick"
+            );
             self.inst.enter_continuous_time_mode().unwrap();
         }
     }

@@ -143,7 +143,7 @@ impl Params {
     }
 
     /// Every real parameter with its limit, in variable-table order.
-    pub fn limited(&self) -> [(Limit, f64); 30] {
+    pub fn limited(&self) -> [(Limit, f64); 31] {
         [
             (limits::FRAME_MASS, self.frame_mass),
             (limits::RIDER_MASS, self.rider_mass),
@@ -168,6 +168,7 @@ impl Params {
             (limits::VEHICLE_A_MAX, self.vehicle_a_max),
             (limits::HEALTH_EXPOSURE, self.health_exposure),
             (limits::STEP, self.step),
+            (limits::SAMPLE_PERIOD, self.sample_period),
             (limits::EXPOSURE_DAILY, self.exposure.daily),
             (limits::WBV_A8_ACTION, self.exposure.wbv_a8_action),
             (limits::WBV_A8_LIMIT, self.exposure.wbv_a8_limit),
