@@ -83,7 +83,8 @@ pub(super) fn step(m: &mut Machine, op: u8, input: &mut Input) {
             });
             if legal && !pe.is_null() {
                 assert_eq!(status, fmi3OK);
-                assert_eq!((event, stop), (0, 0), "both outputs set");
+                // An event is asked for once the time has passed a tick of the sample clock.
+                assert!(event <= 1 && stop == 0, "both outputs set");
             }
         }
         5 => {
