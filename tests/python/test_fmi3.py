@@ -26,7 +26,7 @@ import masters
 RIDE = masters.Scenario("fmi3-ride", stop_time=10.0, step=0.01,
                         start_values={"road.phi0": 32e-6, "road.seed": 3},
                         inputs=masters.sine_road_varying_speed)
-NX, NZ = 37, 2
+NX, NZ = 43, 2
 
 
 def ptr(a: np.ndarray) -> ctypes._Pointer:
@@ -217,7 +217,7 @@ def test_the_same_states_and_derivatives_as_fmi2(fmu, fmu3):
     pairs3 = [(d.variable.derivative.name, d.variable.name) for d in md3.derivatives]
     assert len(pairs3) == NX
     assert pairs3 == pairs2
-    assert pairs3[0] == ("body.z", "der(body.z)") and pairs3[-1] == ("distance", "der(distance)")
+    assert pairs3[0] == ("body.z", "der(body.z)") and pairs3[36] == ("distance", "der(distance)")
 
 
 ME_OUTPUTS_START = {"road.phi0": 32e-6, "tire.liftoff": True, "road.seed": 3}
@@ -314,7 +314,9 @@ def test_fmu3model_call_by_call_is_fmu2model(fmu, fmu3, outputs, tmp_path):
         p.m2.exitInitializationMode()
         p.m3.exitInitializationMode()
         info = p.m2.newDiscreteStates()
-        assert p.m3.updateDiscreteStates() == (False, False, False, False, False, 0.0)
+        # No update needed, no jump, the sample clock's first tick next.
+        first = p.m3.updateDiscreteStates()
+        assert first[:5] == (False, False, False, False, True) and first[5] > 0.0
         assert not info[0]
         p.m2.enterContinuousTimeMode()
         p.m3.enterContinuousTimeMode()
@@ -331,16 +333,19 @@ def test_fmu3model_call_by_call_is_fmu2model(fmu, fmu3, outputs, tmp_path):
             p.m3.setTime(t)
             p.m2.setContinuousStates(ptr(x2 + h * d2), NX)
             p.m3.setContinuousStates(ptr(x3 + h * d3), NX)
-            assert p.m2.completedIntegratorStep() == (False, False)
-            assert p.m3.completedIntegratorStep() == (False, False)
+            tick2, tick3 = p.m2.completedIntegratorStep(), p.m3.completedIntegratorStep()
+            assert tick2 == tick3 and not tick3[1]
             z2, z3 = p.indicators()
             assert np.array_equal(z2, z3)
-            if np.any((z3 > 0) != (z_before > 0)):
-                events += 1
+            contact = bool(np.any((z3 > 0) != (z_before > 0)))
+            events += contact
+            if contact or tick3[0]:
+                # A contact change, or a tick of the sample clock.
                 p.m2.enterEventMode()
                 p.m3.enterEventMode()
-                p.m2.newDiscreteStates()
-                assert p.m3.updateDiscreteStates() == (False, False, False, False, False, 0.0)
+                info2 = p.m2.newDiscreteStates()
+                info3 = p.m3.updateDiscreteStates()
+                assert info3[4] and info3[5] == info2[5], (info2, info3)
                 p.m2.enterContinuousTimeMode()
                 p.m3.enterContinuousTimeMode()
             z_before = z3
